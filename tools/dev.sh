@@ -62,7 +62,10 @@ if [ "$what" = fuzz ]; then
 fi
 preset=release
 [ "$what" = asan ] && preset=debug-asan
-cmake --preset "$preset" >/dev/null
+# ccache, where installed, makes rebuilds in several work trees cheap; it changes no output.
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+cmake --preset "$preset" "${launcher[@]}" >/dev/null
 cmake --build --preset "$preset" -j"$jobs"
 
 case "$what" in
