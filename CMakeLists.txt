@@ -11,6 +11,12 @@ endif()
 
 option(VDSIM_BUILD_TESTS "Build the test suite" ON)
 option(VDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module (src/python, pybind11) links the same static libraries as the CLI, so they
+# are compiled as position-independent code when it is built.
+option(VDSIM_PYTHON_MODULE "Build the vdsim Python module (pybind11-dev, python3-dev)" ON)
+if(VDSIM_PYTHON_MODULE AND NOT VDSIM_SANITIZE AND NOT VDSIM_FUZZ)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_compile_options(-Wall -Wextra)
 if(VDSIM_SANITIZE)
@@ -45,6 +51,16 @@ if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
 endif()
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+if(VDSIM_PYTHON_MODULE AND NOT VDSIM_SANITIZE AND NOT VDSIM_FUZZ)
+  # Debian's interpreter (python3-numpy, -scipy, -h5py, -pytest are its packages), not whatever
+  # python3 comes first on PATH; -DPython3_EXECUTABLE=... picks another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  set(VDSIM_BUILD_PYTHON ON)
+endif()
 
 # --- Libraries, in link-graph order: each sees only what it lists ---
 add_subdirectory(src/core)          # Eigen only
@@ -58,6 +74,9 @@ add_subdirectory(src/analysis)      # core
 add_subdirectory(src/studies)       # sim + analysis
 add_subdirectory(src/io)            # everything above + yaml-cpp + HDF5
 add_subdirectory(src/cli)           # the vdsim command
+if(VDSIM_BUILD_PYTHON)
+  add_subdirectory(src/python)      # the vdsim Python module (an edge, like the CLI)
+endif()
 
 if(VDSIM_BUILD_TESTS)
   enable_testing()

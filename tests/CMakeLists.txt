@@ -85,3 +85,26 @@ vdsim_test(unit/test_ride_filters vdsim_analysis)
 vdsim_test(unit/test_ride_indices vdsim_analysis)
 vdsim_test(unit/test_ride_config vdsim_io_config)
 vdsim_test(unit/test_ride_table vdsim_io_hdf5)
+
+# The Python module (issue 17, src/python): pytest under Debian's python3, one CTest test per
+# file so they run in parallel. Each compares the module with the CLI of this build. A file
+# that collects no test makes pytest exit 5, which CTest counts as a failure.
+if(VDSIM_BUILD_PYTHON)
+  foreach(name run studies errors interrupt lifetime callback)
+    add_test(NAME python.${name}
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -s
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python.${name} PROPERTIES LABELS python
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;VDSIM_BINARY=$<TARGET_FILE:vdsim>"
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endforeach()
+  # The examples (tools/examples) run and write their PNGs, on small grids.
+  add_test(NAME python.example_damper_sweep
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/examples/damper_sweep.py
+            --dampings 0:300:100 -o ${CMAKE_CURRENT_BINARY_DIR}/damper_sweep.png)
+  add_test(NAME python.example_fit_damping
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/examples/fit_damping.py
+            --duration "3 s" --noise 0 --tolerance 0.05 -o ${CMAKE_CURRENT_BINARY_DIR}/fit_damping.png)
+  set_tests_properties(python.example_damper_sweep python.example_fit_damping PROPERTIES
+    LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

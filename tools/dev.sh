@@ -16,7 +16,8 @@ what=${1:-demo}
 
 packages=(cmake g++ make pkg-config libsundials-dev libeigen3-dev libhdf5-dev hdf5-tools
           libyaml-cpp-dev libcli11-dev libfmt-dev libgtest-dev libopenmpi-dev openmpi-bin
-          python3 python3-numpy python3-matplotlib python3-h5py)
+          python3 python3-numpy python3-matplotlib python3-h5py
+          pybind11-dev python3-dev python3-pytest python3-scipy)
 [ "$what" = fuzz ] && packages+=(clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
@@ -72,6 +73,7 @@ case "$what" in
   demo)
     ./build/release/vdsim run configs/weinstock/poly552_damped.yaml -o build/poly552_damped.h5 --force
     echo "Plot it: /usr/bin/python3 tools/plot_run.py build/poly552_damped.h5 -c ws1.y,ws2.y -c body.y --x distance"
+    echo "From Python: PYTHONPATH=build/release/python /usr/bin/python3 -c \"import vdsim; r = vdsim.run('configs/weinstock/poly552_damped.yaml'); print(r.states['ws1.y'].max())\""
     ;;
   test | asan)
     ctest --preset "$preset" -j"$jobs"

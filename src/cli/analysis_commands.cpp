@@ -17,7 +17,7 @@
 #include "core/units.hpp"
 #include "io/run_config.hpp"
 #include "io/spectrum_spec.hpp"
-#include "models/rail/hunting_estimates.hpp"
+#include "studies/linear_studies.hpp"
 
 namespace vdsim::cli {
 
@@ -53,20 +53,16 @@ std::string speed_text(double v, const Range& r) {
   return fmt::format("{:.6g} {} ({:.6g} m/s)", v / r.display_factor, r.unit, v);
 }
 
-Linearisation linearise_config(const io::RunConfig& rc) {
-  const Model& m = *rc.model;
-  return linearise(m, 0.0, Vector::Zero(m.num_states()), Vector::Zero(m.num_inputs()));
-}
-
 int run_modes(const Common& c, const std::string& speeds) {
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Range r = parse_range(speeds, "m/s", "--speeds");
   const auto t0 = std::chrono::steady_clock::now();
-  const ModeSweep sweep = sweep_modes(rc.model_at_speed, r.values);
-  const auto crossings = damping_crossings(rc.model_at_speed, sweep, 1e-6);
+  ModesStudy study = modes_study(rc.model_at_speed, r.values);
+  const ModeSweep& sweep = study.sweep;
+  const auto& crossings = study.crossings;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  ResultTable modes = modes_table(sweep);
-  ResultTable cross = crossings_table(crossings);
+  ResultTable modes = std::move(study.modes);
+  ResultTable cross = std::move(study.crossings_table);
   const std::string provenance = "config " + c.config + ", model " + rc.model->type_name();
   modes.notes.push_back(provenance);
   cross.notes.push_back(provenance);
@@ -89,10 +85,9 @@ int run_critical_speed(const Common& c, const std::string& speeds, bool linear) 
                        "CONFIG --mode bisection --speeds FROM:TO` (or --mode bifurcation)"}});
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Range r = parse_range(speeds, "m/s", "--speeds", 200);
-  const ModeSweep sweep = sweep_modes(rc.model_at_speed, r.values);
-  const auto crossings = damping_crossings(rc.model_at_speed, sweep, 1e-7);
-  const double vc = linear_critical_speed(rc.model_at_speed, r.values.front(), r.values.back(),
-                                          static_cast<int>(r.values.size()) - 1, 1e-7);
+  CriticalSpeedStudy study = critical_speed_study(*rc.model, rc.model_at_speed, r.values);
+  const auto& crossings = study.crossings;
+  const double vc = study.speed;
   fmt::print("{}: {} at {:.6g} … {:.6g} m/s\n", c.config, rc.model->type_name(), r.values.front(),
              r.values.back());
   if (std::isnan(vc))
@@ -105,17 +100,12 @@ int run_critical_speed(const Common& c, const std::string& speeds, bool linear) 
     fmt::print("  {:>28}  {:11}  {:7.4f} Hz  {}\n", speed_text(x.speed, r),
                x.destabilising ? "unstable ↑" : "stable ↑", x.frequency_hz, x.dominant);
   std::vector<ResultTable> tables;
-  ResultTable cross = crossings_table(crossings);
+  ResultTable cross = std::move(study.crossings_table);
   cross.notes.push_back("config " + c.config + ", model " + rc.model->type_name());
   add_display_speed(cross, r);
   tables.push_back(cross);
-  ResultTable summary;
-  summary.title = "linear critical speed";
-  summary.columns = {"linear_critical_speed"};
-  summary.units = {"m/s"};
-  summary.rows = {{vc}};
-  if (const auto* v = dynamic_cast<const rail::TwoAxleVehicle*>(rc.model.get())) {
-    const auto e = rail::wheelset_hunting_estimate(v->parameters());
+  if (study.wheelset_estimates) {
+    const std::vector<double>& e = *study.wheelset_estimates;
     fmt::print(
         "\nWheelset (kinematic) hunting with the body held fixed, ω_y² = (Ky/2 + kg)/m "
         "(Weinstock §2.6):\n"
@@ -123,75 +113,16 @@ int run_critical_speed(const Common& c, const std::string& speeds, bool linear) 
         "  eq. 2-96 corrected (ω_L² + ω_T²) {}\n"
         "  eq. 2-97 (A term neglected)      {}\n"
         "  exact Routh–Hurwitz of 2-94      {}\n",
-        speed_text(e.eq_2_96_printed, r), speed_text(e.eq_2_96_corrected, r),
-        speed_text(e.eq_2_97, r), speed_text(e.routh_hurwitz, r));
-    summary.columns.insert(summary.columns.end(), {"eq_2_96_printed", "eq_2_96_corrected",
-                                                   "eq_2_97", "routh_hurwitz_2_94"});
-    summary.units.insert(summary.units.end(), {"m/s", "m/s", "m/s", "m/s"});
-    summary.rows[0].insert(summary.rows[0].end(),
-                           {e.eq_2_96_printed, e.eq_2_96_corrected, e.eq_2_97, e.routh_hurwitz});
+        speed_text(e[0], r), speed_text(e[1], r), speed_text(e[2], r), speed_text(e[3], r));
   }
-  tables.push_back(summary);
+  tables.push_back(study.summary);
   write_outputs(tables, {"crossings", "critical_speed"}, c.csv, c.h5, c.force);
   return 0;
-}
-
-// `--input a+b --phase P`: the sum of two channels, the second shifted by P (Chapman's phased
-// road: L = A sin ωt, R = A sin(ωt − BT) is --input left+right --phase -BT), per unit amplitude.
-ResultTable phased_frf_table(const Model& model, const Linearisation& lin,
-                             const std::vector<std::string>& sources, double phase,
-                             const std::string& phase_text,
-                             const std::vector<std::string>& channels,
-                             const std::vector<double>& frequencies_hz) {
-  std::vector<ChannelRef> refs;
-  for (const auto& n : channels) refs.push_back(find_channel(model, n));
-  const std::string what = sources[0] + " + " + sources[1] + " (phase " + phase_text + ")";
-  ResultTable t;
-  t.title = fmt::format("frequency response to {} at {:.6g} m/s", what, model.speed());
-  t.columns = {"frequency_hz", "wavelength"};
-  t.units = {"Hz", "m"};
-  for (const auto& r : refs) {
-    t.columns.push_back("abs_" + r.name);
-    t.units.push_back(r.unit + " per unit " + sources[0] + "+" + sources[1]);
-    t.columns.push_back("phase_" + r.name);
-    t.units.push_back("deg");
-  }
-  for (double f : frequencies_hz) {
-    const double w = 2 * std::numbers::pi * f;
-    const Eigen::VectorXcd u =
-        excitation_vector(model.input_layout(), sources[0], w, model.speed()) +
-        std::polar(1.0, phase) *
-            excitation_vector(model.input_layout(), sources[1], w, model.speed());
-    const SteadyState s = steady_state_direct(lin, u, w);
-    std::vector<double> row = {f, f > 0 ? std::abs(model.speed()) / f : INFINITY};
-    for (const auto& r : refs) {
-      const cplx h = r.is_state ? s.states[r.index] : s.outputs[r.index];
-      row.push_back(std::abs(h));
-      row.push_back(std::arg(h) * 180.0 / std::numbers::pi);
-    }
-    t.rows.push_back(row);
-  }
-  t.notes.push_back("H = C (jωI − A)⁻¹ B u + D u, u = u_" + sources[0] + " + e^(j phase) u_" +
-                    sources[1] + ", u_i = (jω)^order e^(−jω offset_i / V)");
-  return t;
 }
 
 int run_frf(const Common& c, const std::string& input, const std::vector<std::string>& outputs,
             const std::string& freqs, const std::string& wavelengths,
             const std::string& phase_text) {
-  std::vector<std::string> sources;
-  for (std::size_t a = 0;;) {
-    const std::size_t b = input.find('+', a);
-    sources.push_back(input.substr(a, b == std::string::npos ? b : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  if (sources.size() > 2 || (!phase_text.empty() && sources.size() != 2))
-    throw InputError(
-        {{"command line", 0, 0, "--input",
-          "'" + input +
-              "': give one channel, or two joined by '+' (with --phase "
-              "for the second's phase, e.g. --input left+right --phase \"-90 deg\")"}});
   double phase = 0.0;
   try {
     if (!phase_text.empty()) phase = convert(phase_text, "rad");
@@ -200,7 +131,6 @@ int run_frf(const Common& c, const std::string& input, const std::vector<std::st
                        "'" + phase_text + "': " + e.what() + " (an angle, e.g. \"-90 deg\")"}});
   }
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
-  const Linearisation lin = linearise_config(rc);
   std::vector<double> f;
   if (!wavelengths.empty()) {
     const Range w = parse_range(wavelengths, "m", "--wavelengths");
@@ -208,12 +138,7 @@ int run_frf(const Common& c, const std::string& input, const std::vector<std::st
   } else {
     f = parse_range(freqs.empty() ? "0.1:20:0.1" : freqs, "Hz", "--frequencies").values;
   }
-  std::vector<std::string> chans = outputs;
-  if (chans.empty()) chans = rc.model->state_layout().names();
-  ResultTable t = sources.size() == 2
-                      ? phased_frf_table(*rc.model, lin, sources, phase,
-                                         phase_text.empty() ? "0" : phase_text, chans, f)
-                      : frequency_response_table(*rc.model, lin, input, chans, f);
+  ResultTable t = frf_study(*rc.model, input, outputs, f, phase, phase_text);
   t.notes.push_back("config " + c.config + ", model " + rc.model->type_name());
   print_table(stdout, t);
   write_outputs({t}, {"frf"}, c.csv, c.h5, c.force);
@@ -228,7 +153,7 @@ int run_response(const Common& c, bool sinusoid, bool random, const std::string&
     throw InputError({{"command line", 0, 0, "--sinusoid/--random", "choose exactly one"}});
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Model& m = *rc.model;
-  const Linearisation lin = linearise_config(rc);
+  const Linearisation lin = linearise_at_rest(m);
   if (outputs.empty()) {
     outputs = m.state_layout().names();
     for (const auto& n : m.output_layout().names()) outputs.push_back(n);

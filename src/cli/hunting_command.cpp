@@ -10,7 +10,7 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "io/run_config.hpp"
-#include "studies/hunting.hpp"
+#include "studies/hunting_study.hpp"
 
 namespace vdsim::cli {
 
@@ -35,97 +35,44 @@ int run_hunting(const Options& o) {
   s.simulation = rc.settings;
   const Model& m = *rc.model;
   s.initial_state = rc.initial_state;
-  // The disturbance: the config's initial state if it has one, else --disturbance on a state.
-  if (s.initial_state.cwiseAbs().maxCoeff() == 0.0) {
-    const std::string state =
-        o.disturbed_state.empty() ? m.state_layout()[0].name : o.disturbed_state;
-    const std::size_t i = m.state_layout().index(state);
-    s.initial_state[static_cast<Eigen::Index>(i)] =
-        convert(o.disturbance, m.state_layout()[i].unit);
-  }
-  const double vlin =
-      linear_critical_speed(rc.model_at_speed, r.values.front(), r.values.back(), 200, 1e-6);
   auto speed_text = [&](double v) {
     if (r.unit.empty() || r.display_factor == 1.0) return fmt::format("{:.6g} m/s", v);
     return fmt::format("{:.6g} {} ({:.6g} m/s)", v / r.display_factor, r.unit, v);
   };
   fmt::print("{}: {}; disturbance: {}\n", o.config, m.type_name(),
              "initial state from the config or --disturbance");
+  const auto t0 = std::chrono::steady_clock::now();
+  const HuntingStudy h =
+      hunting_study(m, rc.model_at_speed, r.values, s, {o.mode, o.disturbance, o.disturbed_state});
+  const double vlin = h.linear_critical_speed, vtop = h.onset_below_top;
   if (std::isnan(vlin))
     fmt::print("linear critical speed: none in {} … {}\n", speed_text(r.values.front()),
                speed_text(r.values.back()));
   else
     fmt::print("linear critical speed (eigenvalues at the centred state): {}\n", speed_text(vlin));
-  // A branch followed down from the top speed meets the linear theory where the instability
-  // that reaches the top speed sets in; below it there may be a window that closes again (a body
-  // mode near a characteristic speed), which says nothing about this branch.
-  const double vtop =
-      instability_onset_below(rc.model_at_speed, r.values.front(), r.values.back(), 200, 1e-6);
-  const double vref = std::isfinite(vtop) ? vtop : vlin;
   if (std::isfinite(vtop) && std::isfinite(vlin) && std::abs(vtop - vlin) > 1e-6 * vtop)
     fmt::print(
         "  the instability at the top speed sets in at {} (a lower window closes again); the "
         "branch is compared with that\n",
         speed_text(vtop));
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<ResultTable> tables;
-  std::vector<std::string> names;
   if (o.mode == "bisection") {
-    const NonlinearCriticalSpeed nc =
-        nonlinear_critical_speed(rc.model_at_speed, r.values.front(), r.values.back(), s, 1e-3);
+    const NonlinearCriticalSpeed& nc = h.bisection;
     fmt::print(
         "nonlinear critical speed (a limit cycle grown at {} survives down to): {}\n"
         "  (bracket {} … {}; limit-cycle amplitude at the top {:.4g}; {} runs)\n",
         speed_text(r.values.back()), speed_text(nc.speed), speed_text(nc.bracket_low),
         speed_text(nc.speed), nc.limit_cycle_amplitude, nc.runs);
-    ResultTable t;
-    t.title = "nonlinear critical speed (bisection)";
-    t.columns = {"nonlinear_critical_speed", "bracket_low", "linear_critical_speed",
-                 "limit_cycle_amplitude"};
-    t.units = {"m/s", "m/s", "m/s", ""};
-    t.rows = {{nc.speed, nc.bracket_low, vref, nc.limit_cycle_amplitude}};
-    tables.push_back(t);
-    names.push_back("bisection");
   } else {
-    std::vector<double> speeds = r.values;
-    if (o.mode == "bifurcation" || o.mode == "ramp-down")
-      std::reverse(speeds.begin(), speeds.end());
-    HuntingSettings run = s;
-    if (o.mode == "ramp-down" || o.mode == "ramp-up") run.settle = 0.0;
-    const auto points = hunting_sweep(rc.model_at_speed, speeds, run);
-    std::vector<std::string> units;
-    for (const auto& c : run.channels) {
-      const long i = m.state_layout().find(c);
-      const long j = m.output_layout().find(c);
-      units.push_back(i >= 0   ? m.state_layout()[static_cast<std::size_t>(i)].unit
-                      : j >= 0 ? m.output_layout()[static_cast<std::size_t>(j)].unit
-                               : "");
-    }
-    ResultTable t =
-        hunting_table(points, run.channels, o.mode + " (limit-cycle amplitude vs speed)", units);
-    t.notes.push_back(fmt::format("linear critical speed {} m/s", vref));
-    print_table(stdout, t);
-    double lowest = INFINITY;
-    for (const auto& p : points)
-      if (p.sustained) lowest = std::min(lowest, p.speed);
-    const std::string onset = classify_onset(points, vref);
-    if (std::isfinite(lowest))
-      fmt::print("lowest speed with a sustained limit cycle: {}; onset: {}\n", speed_text(lowest),
-                 onset);
+    print_table(stdout, h.tables.front());
+    if (std::isfinite(h.lowest_sustained))
+      fmt::print("lowest speed with a sustained limit cycle: {}; onset: {}\n",
+                 speed_text(h.lowest_sustained), h.onset);
     else
       fmt::print("no sustained limit cycle at these speeds\n");
-    ResultTable summary;
-    summary.title = "hunting onset";
-    summary.columns = {"linear_critical_speed", "lowest_sustained_speed", "subcritical"};
-    summary.units = {"m/s", "m/s", ""};
-    summary.rows = {{vref, lowest, onset.rfind("subcritical", 0) == 0 ? 1.0 : 0.0}};
-    summary.notes.push_back(onset);
-    tables = {t, summary};
-    names = {o.mode, "onset"};
   }
   fmt::print("{:.2f} s\n",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-  write_outputs(tables, names, o.csv, o.h5, o.force);
+  write_outputs(h.tables, h.names, o.csv, o.h5, o.force);
   return 0;
 }
 

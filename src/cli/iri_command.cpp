@@ -26,9 +26,7 @@
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
-#include "excitation/profile.hpp"
-#include "io/profile_files.hpp"
-#include "io/profile_reader.hpp"
+#include "io/iri_file.hpp"
 
 namespace vdsim::cli {
 
@@ -52,173 +50,64 @@ double length_option(const std::string& text, const std::string& option) {
   }
 }
 
-// The profile table with every channel in metres.
-io::ProfileTable read_table(const IriCommandOptions& o) {
-  if (!o.elevation_unit.empty()) {
-    try {
-      convert("1 " + o.elevation_unit, "m");
-    } catch (const UnitError& e) {
-      throw InputError({{"command line", 0, 0, "--elevation-unit",
-                         std::string(e.what()) + " (expected a length unit such as mm)"}});
-    }
-  }
-  if (io::is_hdf5_path(o.file)) {
-    if (!o.elevation_unit.empty())
-      throw InputError({{o.file, 0, 0, "--elevation-unit",
-                         "an HDF5 profile carries its units in its 'units' attribute; drop "
-                         "--elevation-unit"}});
-    return io::read_profile_hdf5(o.file, o.dataset);
-  }
-  if (io::is_headerless_columns(o.file))
-    return io::read_profile_columns(o.file, {"distance", "elevation"},
-                                    {"m", o.elevation_unit.empty() ? "mm" : o.elevation_unit});
-  io::ProfileTable t = io::read_profile_csv(o.file);
-  if (!o.elevation_unit.empty()) {
-    const double f = convert("1 " + o.elevation_unit, "m");
-    for (std::size_t j = 1; j < t.names.size(); ++j) {
-      if (!t.units[j].empty())
-        throw InputError({{o.file, t.lines.empty() ? 0 : t.lines.front() - 1, 0, "--elevation-unit",
-                           "column '" + t.names[j] + "' has its own unit [" + t.units[j] +
-                               "] in the header; --elevation-unit applies only to columns "
-                               "without one"}});
-      for (double& v : t.columns[j]) v *= f;
-    }
-  }
-  return t;
-}
-
 std::string num(double v) {
   return fmt::format("{:.6g}", v);
 }
 
 int run_iri(const IriCommandOptions& o) {
-  const double segment = length_option(o.segment, "--segment");
-  const double new_dx = o.dx.empty() ? 0.0 : length_option(o.dx, "--dx");
-  const io::ProfileTable t = read_table(o);
-
-  std::vector<std::size_t> cols;
-  for (const auto& c : o.columns) {
-    const auto it = std::find(t.names.begin() + 1, t.names.end(), c);
-    if (it == t.names.end()) {
-      std::string msg = "no column '" + c + "'; the file's channels are:";
-      for (std::size_t j = 1; j < t.names.size(); ++j) msg += " " + t.names[j];
-      throw InputError({{o.file, 0, 0, "--column", msg}});
-    }
-    cols.push_back(static_cast<std::size_t>(it - t.names.begin()));
-  }
-  if (cols.empty())
-    for (std::size_t j = 1; j < t.names.size(); ++j) cols.push_back(j);
-
-  const std::vector<double>& x = t.columns[0];
-  const std::size_t n_file = x.size();
-  IriOptions opt;
-  opt.segment_length = segment;
-  opt.initialisation = o.astm_init ? IriInitialisation::astm_11m : IriInitialisation::official;
-  opt.source = o.file;
+  io::IriFileOptions f;
+  f.file = o.file;
+  f.dataset = o.dataset;
+  f.elevation_unit = o.elevation_unit;
+  f.columns = o.columns;
+  f.segment = length_option(o.segment, "--segment");
+  f.dx = o.dx.empty() ? 0.0 : length_option(o.dx, "--dx");
   if (!o.origin.empty()) {
     try {
-      opt.origin = convert(o.origin, "m");
+      f.origin = convert(o.origin, "m");
     } catch (const UnitError& e) {
       throw InputError({{"command line", 0, 0, "--origin", e.what()}});
     }
   }
-
-  // Resampling grid x_0 + j D over the file's extent (see the header comment).
-  std::vector<double> grid;
-  if (new_dx > 0) {
-    std::vector<double> steps(n_file - 1);
-    for (std::size_t i = 1; i < n_file; ++i) steps[i - 1] = x[i] - x[i - 1];
-    std::nth_element(steps.begin(), steps.begin() + steps.size() / 2, steps.end());
-    const double file_dx = steps[steps.size() / 2];
-    if (o.origin.empty())
-      opt.origin = std::round((x.front() - file_dx) * 1e9) / 1e9 + 0.0;  // + 0.0: no "-0"
-    if (opt.origin > x.front() + 1e-9 * file_dx)
-      throw InputError(
-          {{"command line", 0, 0, "--origin",
-            "the origin " + num(opt.origin) + " m must not lie after the first sample at " +
-                num(x.front()) + " m"}});
-    const double eps = 1e-9 * new_dx;
-    for (double j = std::ceil((x.front() - opt.origin) / new_dx - 1e-9);; j += 1.0) {
-      const double s = opt.origin + j * new_dx;
-      if (s > x.back() + eps) break;
-      grid.push_back(std::clamp(s, x.front(), x.back()));
-    }
-  } else {
-    opt.lines = t.lines;
-  }
-
-  std::vector<IriResult> results;
-  for (std::size_t j : cols) {
-    if (grid.empty()) {
-      results.push_back(compute_iri(x, t.columns[j], opt));
-      continue;
-    }
-    const SampledProfile sp(x, t.columns[j], o.file);
-    std::vector<double> z(grid.size());
-    for (std::size_t m = 0; m < grid.size(); ++m) z[m] = sp.at(grid[m]).value;
-    results.push_back(compute_iri(grid, z, opt));
-  }
-
+  f.astm_init = o.astm_init;
+  const io::IriFileResult fr = io::iri_of_file(f);
+  const std::vector<IriResult>& results = fr.results;
+  const std::vector<double>& grid = fr.grid;
+  const std::size_t n_file = fr.file_samples;
   const IriResult& r0 = results.front();
-  const std::vector<double>& xs = grid.empty() ? x : grid;
-  fmt::print("{}: {} samples, {} … {} m, spacing {} m{}\n", o.file, n_file, num(x.front()),
-             num(x.back()), num((x.back() - x.front()) / static_cast<double>(n_file - 1)),
+  const double first = fr.first, last = fr.last;
+  fmt::print("{}: {} samples, {} … {} m, spacing {} m{}\n", o.file, n_file, num(first), num(last),
+             num((last - first) / static_cast<double>(n_file - 1)),
              grid.empty() ? ""
                           : fmt::format("; resampled (natural cubic spline) to {} samples at "
                                         "{} m from the origin {} m",
-                                        grid.size(), num(new_dx), num(r0.origin)));
-  const double init_base =
-      o.astm_init ? 11.0 : xs[static_cast<std::size_t>(r0.init_intervals)] - r0.origin;
+                                        grid.size(), num(f.dx), num(r0.origin)));
+  const double init_base = o.astm_init ? 11.0 : fr.init_point - r0.origin;
   fmt::print(
       "IRI (ASTM E1926 Golden Car at 80 km/h): dx = {} m, slope base k = {} ({} m), "
       "11 m initialisation to sample {} divided by {} m ({}), segments of {} m from {} m\n\n",
       num(r0.dx), r0.slope_base, num(r0.slope_base * r0.dx), r0.init_intervals + 1, num(init_base),
       o.astm_init ? "ASTM E1926 literally" : "the position of the 11 m point, EN 13036-5 values",
-      num(segment), num(r0.origin));
+      num(f.segment), num(r0.origin));
 
-  ResultTable table;
-  table.title = "IRI per segment (ASTM E1926): " + o.file;
-  table.columns = {"start", "end"};
-  table.units = {"m", "m"};
+  const ResultTable& table = fr.table;
   fmt::print("{:>10} {:>10}", "start [m]", "end [m]");
-  for (std::size_t c = 0; c < cols.size(); ++c) {
-    table.columns.push_back(cols.size() == 1 ? "iri" : "iri_" + t.names[cols[c]]);
-    table.units.push_back("m/km");
-    fmt::print(" {:>14}", t.names[cols[c]] + " IRI");
-  }
-  table.columns.push_back("samples");
-  table.units.push_back("");
+  for (const auto& name : fr.channels) fmt::print(" {:>14}", name + " IRI");
   fmt::print(" {:>8}   (IRI in m/km)\n", "samples");
   for (std::size_t s = 0; s < r0.segments.size(); ++s) {
     const IriSegment& g = r0.segments[s];
-    std::vector<double> row = {g.start, g.end};
     fmt::print("{:>10.6g} {:>10.6g}", g.start, g.end);
-    for (const auto& r : results) {
-      row.push_back(r.segments[s].iri);
-      fmt::print(" {:>14.6f}", r.segments[s].iri);
-    }
-    row.push_back(static_cast<double>(g.samples));
+    for (const auto& r : results) fmt::print(" {:>14.6f}", r.segments[s].iri);
     fmt::print(" {:>8}\n", g.samples);
-    table.rows.push_back(std::move(row));
   }
   fmt::print("\n");
-  for (std::size_t c = 0; c < cols.size(); ++c) {
+  for (std::size_t c = 0; c < fr.channels.size(); ++c) {
     const IriResult& r = results[c];
-    const std::string name = t.names[cols[c]];
     fmt::print(
         "overall IRI {}: {:.6f} m/km (mean of {} segment values); mean of all {} RS: "
         "{:.6f} m/km\n",
-        name, r.iri, r.segments.size(), r.rs.size(), r.mean_rs);
-    table.notes.push_back(fmt::format("overall IRI {} (mean of {} segments): {:.6f} m/km", name,
-                                      r.segments.size(), r.iri));
-    table.notes.push_back(
-        fmt::format("mean of all {} RS values of {}: {:.6f} m/km", r.rs.size(), name, r.mean_rs));
+        fr.channels[c], r.iri, r.segments.size(), r.rs.size(), r.mean_rs);
   }
-  table.notes.push_back(
-      fmt::format("dx {} m, slope base k {}, 11 m initialisation {}{}", num(r0.dx), r0.slope_base,
-                  o.astm_init ? "ASTM E1926 literal (divided by 11 m)"
-                              : "official (divided by the position of the 11 m point)",
-                  grid.empty() ? "" : ", resampled by natural cubic spline"));
   if (!o.csv.empty()) {
     write_outputs({table}, {"iri"}, o.csv, "", o.force);
     fmt::print("wrote {}\n", o.csv);

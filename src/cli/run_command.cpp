@@ -61,11 +61,7 @@ int run(const RunOptions& o) {
     recorders.add(*ride_rec);
   }
 
-  RunDescription d;
-  d.config_file = o.config;
-  d.config_text = rc.text;
-  d.version = vdsim::version;
-  d.attributes = rc.attributes;
+  const RunDescription d = io::run_description(rc);
 
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/layout.hpp"
+#include "core/version.hpp"
 #include "io/config_node.hpp"
 #include "io/model_factory.hpp"
 #include "io/profile_reader.hpp"
@@ -315,4 +316,15 @@ RunConfig load_run_config(const std::string& path, const std::vector<std::string
   return parse_run_config(ss.str(), path, overrides);
 }
 
+}  // namespace vdsim::io
+
+namespace vdsim::io {
+RunDescription run_description(const RunConfig& rc) {
+  RunDescription d;
+  d.config_file = rc.file;
+  d.config_text = rc.text;
+  d.version = vdsim::version;
+  d.attributes = rc.attributes;
+  return d;
+}
 }  // namespace vdsim::io

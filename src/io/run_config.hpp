@@ -72,3 +72,9 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
                            const std::vector<std::string>& overrides = {});
 
 }  // namespace vdsim::io
+
+namespace vdsim::io {
+// What `vdsim run` records about a config in the run file's /meta (file, text, version,
+// attributes); simulate() fills in the model's part. Shared by the CLI and the Python module.
+RunDescription run_description(const RunConfig& rc);
+}  // namespace vdsim::io

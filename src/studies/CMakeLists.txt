@@ -1,3 +1,4 @@
-# Studies that run the time integrator many times (hunting: bifurcation, ramp, bisection).
-add_library(vdsim_studies hunting.cpp sweep.cpp)
-target_link_libraries(vdsim_studies PUBLIC vdsim_sim vdsim_analysis)
+# Studies that run the time integrator many times (hunting: bifurcation, ramp, bisection), and
+# the linear studies of the CLI and the Python module (modes, critical speed, FRF tables).
+add_library(vdsim_studies hunting.cpp hunting_study.cpp sweep.cpp linear_studies.cpp)
+target_link_libraries(vdsim_studies PUBLIC vdsim_sim vdsim_analysis PRIVATE vdsim_rail fmt::fmt)
