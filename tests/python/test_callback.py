@@ -136,7 +136,9 @@ def test_callback_errors_are_raised():
         cfg.run(profiles={"alignment": broken})
     r = info.value.result
     assert r.status == "failed" and "no track beyond 5 m" in r.stop_reason and r.samples >= 1
-    with pytest.raises(vdsim.Error, match="one value per distance"):
-        cfg.run(profiles={"alignment": lambda s: np.zeros(2)})
+    # A result of the wrong shape is an engine-side failure: the run fails (as any run that
+    # fails midway) and says why.
+    r = cfg.run(profiles={"alignment": lambda s: np.zeros(2)})
+    assert r.status == "failed" and "one value per distance" in r.stop_reason
     with pytest.raises(vdsim.Error, match="unknown|channel"):
         cfg.run(profiles={"alinement": sinusoid})

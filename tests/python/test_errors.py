@@ -44,7 +44,8 @@ def test_yaml_text_errors_name_the_text():
     with pytest.raises(vdsim.InputError) as info:
         vdsim.loads(text, name="my text")
     p = [p for p in info.value.problems if p.key == "model.parameters.conicity"][0]
-    assert p.file == "my text" and p.line == 9
+    line = [i for i, l in enumerate(text.splitlines(), 1) if "conicity: -0.4" in l][0]
+    assert p.file == "my text" and p.line == line
     with pytest.raises(vdsim.InputError) as info:
         vdsim.loads("model: [unclosed", name="broken")
     assert info.value.file == "broken" and info.value.line >= 1
