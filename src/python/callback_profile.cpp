@@ -2,6 +2,7 @@
 
 #include <pybind11/numpy.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -32,8 +33,12 @@ std::optional<py::error_already_set> CallbackProfile::take_error() const {
 }
 
 ProfileSample CallbackProfile::at(double s) const {
+  {
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    for (int i = 0; i < cached_; ++i)
+      if (cache_s_[i] == s) return cache_[i];
+  }
   py::gil_scoped_acquire gil;
-  if (have_last_ && s == last_s_) return last_;
   if (error_) throw Error(name_ + ": the Python function failed earlier");
   try {
     py::array_t<double> x(3);
@@ -77,9 +82,11 @@ ProfileSample CallbackProfile::at(double s) const {
     if (!std::isfinite(p.value) || !std::isfinite(p.slope) || !std::isfinite(p.curvature))
       throw Error(name_ + ": the function gave a non-finite value at s = " + std::to_string(s) +
                   " m");
-    last_s_ = s;
-    last_ = p;
-    have_last_ = true;
+    std::lock_guard<std::mutex> lock(cache_mutex_);
+    cache_s_[next_] = s;
+    cache_[next_] = p;
+    next_ = (next_ + 1) % kCache;
+    cached_ = std::min(cached_ + 1, kCache);
     return p;
   } catch (py::error_already_set& e) {
     const std::string what = e.what();

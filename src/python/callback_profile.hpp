@@ -8,15 +8,19 @@
 // differences over h (error O(h²) for a C3 signal; round-off ε|z|/h² in the curvature).
 //
 // Slower than a file or a built-in profile: every evaluation at a new distance takes the GIL and
-// calls Python (README "Python module" gives the measured cost). The last distance asked for is
-// cached (an input and its rate at one wheel ask for the same distance in turn).
+// calls Python (README "Python module" gives the measured cost). The last few distances asked
+// for are cached: an input and its rate at each wheel ask for the same distance in turn, and
+// the recorder asks again for the inputs at each sample (the function must be pure). A cache hit
+// takes a mutex, not the GIL.
 //
 // The first exception the function raises is kept (python_error()) and the run fails with its
-// text; run() re-raises it. Thread-safe: everything happens under the GIL.
+// text; run() re-raises it. Thread-safe: Python is called under the GIL, the cache is under its
+// own mutex (never held while taking the GIL).
 #pragma once
 
 #include <pybind11/pybind11.h>
 
+#include <mutex>
 #include <optional>
 #include <string>
 
@@ -40,9 +44,13 @@ class CallbackProfile final : public Profile {
   double h_;  // m, finite-difference step
   std::string name_;
   mutable std::optional<pybind11::error_already_set> error_;
-  mutable double last_s_ = 0.0;
-  mutable ProfileSample last_{};
-  mutable bool have_last_ = false;
+  // A small ring of recent (distance, sample) pairs: one RHS evaluation asks for one distance
+  // per wheel, with each input order (value, rate) in turn.
+  static constexpr int kCache = 16;
+  mutable double cache_s_[kCache];
+  mutable ProfileSample cache_[kCache];
+  mutable int cached_ = 0, next_ = 0;
+  mutable std::mutex cache_mutex_;
   mutable long calls_ = 0;
 };
 
