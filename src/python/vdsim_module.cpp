@@ -26,6 +26,8 @@
 #include "io/hdf5_recorder.hpp"
 #include "io/iri_file.hpp"
 #include "io/model_factory.hpp"
+#include "io/profile_files.hpp"
+#include "io/profile_reader.hpp"
 #include "io/run_config.hpp"
 #include "python/callback_profile.hpp"
 #include "python/memory_recorder.hpp"
@@ -339,6 +341,28 @@ py::dict iri(const std::string& file, double segment, double dx,
   return d;
 }
 
+// A profile file as `vdsim profile inspect` reads it: distance first, every channel in SI.
+py::dict read_profile(const std::string& file, const std::string& dataset) {
+  std::optional<io::ProfileTable> t;
+  {
+    py::gil_scoped_release nogil;
+    t = io::is_hdf5_path(file) ? io::read_profile_hdf5(file, dataset) : io::read_profile_csv(file);
+  }
+  const auto n = static_cast<py::ssize_t>(t->columns.empty() ? 0 : t->columns[0].size());
+  std::vector<double> flat;
+  flat.reserve(static_cast<std::size_t>(n) * t->columns.size());
+  for (py::ssize_t i = 0; i < n; ++i)
+    for (const auto& c : t->columns) flat.push_back(c[static_cast<std::size_t>(i)]);
+  std::vector<std::string> units;
+  units.assign(t->names.size(), "m");
+  py::dict d;
+  d["names"] = t->names;
+  d["units"] = units;  // SI after reading (the file's own units are in "file_units")
+  d["file_units"] = t->units;
+  d["data"] = to_array(std::move(flat), {n, static_cast<py::ssize_t>(t->columns.size())});
+  return d;
+}
+
 py::list models() {
   py::list l;
   for (const auto& t : io::model_types()) {
@@ -405,6 +429,7 @@ PYBIND11_MODULE(_vdsim, m) {
         py::arg("sustain"), py::arg("disturbance"), py::arg("disturbed_state"));
   m.def("iri", &iri, py::arg("file"), py::arg("segment"), py::arg("dx"), py::arg("columns"),
         py::arg("elevation_unit"), py::arg("origin"), py::arg("astm_init"), py::arg("dataset"));
+  m.def("read_profile", &read_profile, py::arg("file"), py::arg("dataset"));
   m.def("models", &models);
   m.def("parameters", &parameters, py::arg("type"));
   m.def(

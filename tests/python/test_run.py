@@ -102,9 +102,22 @@ def test_models_and_parameters(cli):
     assert names and all(n in text for n in names)
     for m in vdsim.models():
         assert m["summary"] in text
-    p = vdsim.parameters("two_axle_vehicle")
-    assert p in cli("models", "two_axle_vehicle").stdout
-    assert "[kg]" in p or "kg" in p
+    for m in vdsim.models():
+        p = vdsim.parameters(m["name"])
+        text = cli("models", m["name"]).stdout
+        assert p.text in text and str(p) == p.text
+        lines = {l.split()[0]: l for l in text.splitlines()
+                 if l.startswith("  ") and not l.startswith("    ") and not l.startswith("  (")}
+        # Every parameter line of the CLI is parsed, with its unit and default.
+        assert [q.key for q in p] == list(lines), m["name"]
+        for q in p:
+            line = lines[q.key]
+            assert (f"[{q.unit}]" in line) == bool(q.unit)
+            assert q.required == ("optional" not in line.split(":")[0])
+            if q.default:
+                assert f"default {q.default}" in line
+    mass = [q for q in vdsim.parameters("two_axle_vehicle") if q.key == "body_mass"][0]
+    assert mass.unit == "kg" and mass.required
     with pytest.raises(vdsim.InputError, match="unknown model type"):
         vdsim.parameters("no_such_model")
 
@@ -136,3 +149,22 @@ def test_linearise_is_the_analysis_linearisation(cli, tmp_path):
     # At another speed: the model rebuilt there (A depends on V through the creep terms).
     other = cfg.linearise(speed=30.0)
     assert other.speed == 30.0 and not np.array_equal(other.A, lin.A)
+
+
+def test_read_profile(tmp_path):
+    """read_profile reads a profile file as `type: file` does: distance and channels in SI."""
+    mm = tmp_path / "p.csv"
+    x = np.linspace(0.0, 10.0, 41)
+    z = 3.0 * np.sin(x)  # mm
+    mm.write_text("distance [m],left [mm],right\n" +
+                  "".join(f"{a!r},{b!r},{-b!r}\n" for a, b in zip(x, z)))
+    p = vdsim.read_profile(mm)
+    assert p.names == ["distance", "left", "right"] and p.units == ["m", "m", "m"]
+    assert p.file_units == ["m", "mm", ""]
+    assert np.array_equal(p["distance"], x)
+    # mm → m is one multiplication (or division) by 1000: within 1 ulp of either, so 2.3e-16
+    # relative (one rounding) bounds it; a wrong factor is off by orders of magnitude.
+    assert np.allclose(p["left"], z / 1000.0, rtol=2.3e-16, atol=0)
+    assert np.array_equal(p["right"], -z)  # no unit: SI, as written
+    with pytest.raises(vdsim.Error, match="cannot open"):
+        vdsim.read_profile(tmp_path / "none.csv")

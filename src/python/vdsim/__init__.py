@@ -19,6 +19,7 @@ engine runs; Ctrl-C stops a run at the next sample and raises vdsim.Interrupted 
 KeyboardInterrupt) whose .result holds what was computed, marked "interrupted".
 """
 
+import re
 from collections.abc import Mapping
 from typing import NamedTuple
 
@@ -31,7 +32,8 @@ __version__ = _vdsim.version
 __all__ = [
     "Error", "InputError", "Interrupted", "Problem", "Config", "Result", "Channels", "Table",
     "Linearisation", "CriticalSpeed", "Callback", "load", "loads", "run", "linearise", "modes",
-    "critical_speed", "frf", "hunting", "iri", "Iri", "models", "parameters",
+    "critical_speed", "frf", "hunting", "iri", "Iri", "read_profile", "models", "parameters",
+    "Parameter", "Parameters",
 ]
 
 
@@ -399,11 +401,59 @@ def iri(profile, segment=20.0, dx=None, columns=None, elevation_unit="", origin=
     return Iri(Table(d["table"]), d["iri"], d["mean_rs"], d["dx"], d["origin"], d["slope_base"])
 
 
+def read_profile(path, dataset="profile"):
+    """A profile file (CSV with a header, or HDF5) as `vdsim profile inspect` and `type: file`
+    read it: Channels over the samples, distance first, every column in SI (m); the units the
+    file gave are in .file_units."""
+    d = _vdsim.read_profile(str(path), dataset)
+    ch = Channels(d)
+    ch.file_units = list(d["file_units"])
+    return ch
+
+
 def models():
     """The model types: a list of {name, summary, needs_speed} (as `vdsim models`)."""
     return _vdsim.models()
 
 
+class Parameter(NamedTuple):
+    """One model parameter: key (under model.parameters), unit ("" when none; "1" for a
+    dimensionless number), required, default (text as documented, "" when required) and the
+    description."""
+    key: str
+    unit: str
+    required: bool
+    default: str
+    description: str
+
+
+class Parameters(list):
+    """A model type's parameters (a list of Parameter); .text is `vdsim models TYPE`'s text."""
+
+    def __init__(self, items, text):
+        super().__init__(items)
+        self.text = text
+
+    def __str__(self):
+        return self.text
+
+
+_PARAMETER = re.compile(r"^  (?P<key>[A-Za-z0-9_.]+)(?: \[(?P<unit>[^\]]*)\])?"
+                        r"(?: \((?P<opt>optional)?(?:, )?(?:default (?P<default>[^)]*))?\))?"
+                        r": (?P<text>.*)$")
+
+
 def parameters(type):
-    """A model type's parameters with units and defaults, as `vdsim models TYPE` prints them."""
-    return _vdsim.parameters(type)
+    """A model type's parameters with units and defaults (the lines `vdsim models TYPE` prints,
+    parsed): a list of Parameter, with .text the text itself."""
+    text = _vdsim.parameters(type)
+    items = []
+    for line in text.splitlines():
+        m = _PARAMETER.match(line)
+        if m:
+            items.append(Parameter(m["key"], m["unit"] or "", m["opt"] is None,
+                                   m["default"] or "", m["text"]))
+        elif items and line.startswith("    "):  # a description's continuation line
+            p = items[-1]
+            items[-1] = p._replace(description=p.description + " " + line.strip())
+    return Parameters(items, text)
