@@ -73,3 +73,21 @@ def test_no_leak_over_1000_loads_and_failed_loads():
     print(f"RSS growth over 1000 loads + 1000 failed loads: {growth / 1e6:.2f} MB")
     # A config holds the text (~0.9 kB) and the model; leaking either per load is ≥ 1 MB.
     assert growth < 1e6
+
+
+def test_runs_in_threads_equal_serial_runs():
+    """The GIL is released while the engine runs, so threads run cases in parallel; one config
+    is shared (immutable) and each run has its own integrator, so the results equal serial runs
+    bit for bit."""
+    from concurrent.futures import ThreadPoolExecutor
+    speeds = ["50 mph", "60 mph", "70 mph", "80 mph"]
+    configs = [vdsim.load(TINY, set={**SET, "speed": v}) for v in speeds]
+    serial = [c.run().states.data for c in configs]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        threaded = list(pool.map(lambda c: c.run().states.data, configs))
+    for a, b in zip(serial, threaded):
+        assert np.array_equal(a, b)
+    shared = configs[0]
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        again = list(pool.map(lambda _: shared.run().states.data, range(4)))
+    assert all(np.array_equal(a, serial[0]) for a in again)

@@ -78,6 +78,8 @@ class Channels(Mapping):
     channels array (read-only; the per-channel arrays are views into it).
     """
 
+    _what = "channel"
+
     def __init__(self, group):
         self.names = list(group["names"])
         self.units = list(group["units"])
@@ -89,7 +91,8 @@ class Channels(Mapping):
         try:
             return self.data[:, self._index[name]]
         except KeyError:
-            raise KeyError(f"no channel '{name}'; there are: {', '.join(self.names)}") from None
+            raise KeyError(f"no {self._what} '{name}'; there are: {', '.join(self.names)}") \
+                from None
 
     def unit(self, name):
         self[name]  # the KeyError that lists the names
@@ -147,41 +150,28 @@ class Result:
                 f"{self.samples} samples to t = {self.t_reached:g} s, {len(self.events)} events>")
 
 
-class Table(Mapping):
+class Table(Channels):
     """A result table with the CLI's columns and units: table["frequency_hz"] is a 1-D array.
 
-    .columns, .units (lists), .unit(name), .data (rows × columns), .title, .notes, and where the
-    CLI writes a text column (e.g. a mode's dominant states) .text_column and .text (one string
-    per row). .records() gives a NumPy structured array.
+    .columns (= .names), .units (lists), .unit(name), .data (rows × columns), .title, .notes,
+    and where the CLI writes a text column (e.g. a mode's dominant states) .text_column and
+    .text (one string per row). .records() gives a NumPy structured array.
     """
 
+    _what = "column"
+
     def __init__(self, d):
+        super().__init__({"names": d["columns"], "units": d["units"], "data": d["data"]})
+        self.columns = self.names
         self.title = d["title"]
-        self.columns = list(d["columns"])
-        self.units = list(d["units"])
-        self.data = d["data"]
-        self.data.flags.writeable = False
         self.text_column = d["text_column"]
         self.text = list(d["row_text"])
         self.notes = list(d["notes"])
-        self._index = {n: i for i, n in enumerate(self.columns)}
 
     def __getitem__(self, name):
         if name == self.text_column and name not in self._index:
             return np.array(self.text, dtype=object)
-        try:
-            return self.data[:, self._index[name]]
-        except KeyError:
-            raise KeyError(f"no column '{name}'; there are: {', '.join(self.columns)}") from None
-
-    def unit(self, name):
-        return self.units[self._index[name]]
-
-    def __iter__(self):
-        return iter(self.columns)
-
-    def __len__(self):
-        return len(self.columns)
+        return super().__getitem__(name)
 
     def records(self):
         arrays = [self.data[:, i] for i in range(len(self.columns))]
