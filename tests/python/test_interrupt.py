@@ -15,8 +15,18 @@ import vdsim
 from conftest import ROOT
 
 DEMO = ROOT / "configs/weinstock/poly552_damped.yaml"
-# Far too long to finish before the signal (the demo runs ~300 simulated s per wall second).
-LONG = {"simulation.duration": "1e6 s"}
+# Far too long to finish before the signal, short enough that a missed signal fails the test
+# in seconds rather than hanging it: the demo simulates ~1500 s per wall second without a file.
+LONG = {"simulation.duration": "3000 s"}
+
+
+@pytest.fixture(autouse=True)
+def python_sigint_handler():
+    """Python's own handler, whatever the test runner inherited (an ignored SIGINT stays
+    ignored by Python at start-up)."""
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, old)
 
 
 def signal_after(seconds, sig=signal.SIGINT):
@@ -28,7 +38,7 @@ def signal_after(seconds, sig=signal.SIGINT):
 def test_ctrl_c_interrupts_a_run(tmp_path):
     out = tmp_path / "run.h5"
     cfg = vdsim.load(DEMO, set=LONG)
-    timer = signal_after(0.5)
+    timer = signal_after(0.3)
     start = time.monotonic()
     with pytest.raises(vdsim.Interrupted) as info:
         cfg.run(output=out)
@@ -38,7 +48,7 @@ def test_ctrl_c_interrupts_a_run(tmp_path):
     r = info.value.result
     assert r.status == "interrupted" and not r.completed
     assert "interrupted" in r.stop_reason
-    assert 1 < r.samples < 1e8 and len(r.time) == r.samples
+    assert 1 < r.samples < 300001 and len(r.time) == r.samples
     assert r.time[-1] == r.t_reached < r.t_end
     assert r.states.data.shape == (r.samples, len(r.states.names))
     # Stopped promptly: the poll is every 20 ms of wall time (generous bound for a loaded CI).
@@ -58,7 +68,7 @@ def test_a_handler_that_does_not_raise_lets_the_run_go_on():
     old = signal.signal(signal.SIGINT, lambda s, f: seen.append(s))
     try:
         timer = signal_after(0.05)
-        r = vdsim.run(DEMO, set={"simulation.duration": "300 s"})
+        r = vdsim.run(DEMO, set={"simulation.duration": "600 s"})
         timer.join()
     finally:
         signal.signal(signal.SIGINT, old)
@@ -70,7 +80,7 @@ def test_an_exception_from_a_handler_stops_the_run_and_keeps_the_result():
         raise RuntimeError("stop here")
     old = signal.signal(signal.SIGINT, handler)
     try:
-        timer = signal_after(0.3)
+        timer = signal_after(0.2)
         with pytest.raises(RuntimeError, match="stop here") as info:
             vdsim.run(DEMO, set=LONG)
         timer.join()
