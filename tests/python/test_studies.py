@@ -111,3 +111,15 @@ def test_iri(cli, tmp_path):
     for ch, v in r.iri.items():
         assert f"overall IRI {ch}: {v:.6f} m/km" in p.stdout
     assert r.dx == 0.25
+
+
+@pytest.mark.parametrize("mode", ["bisection", "ramp-up"])
+def test_hunting_other_modes(cli, tmp_path, mode):
+    out = tmp_path / "hunting.h5"
+    cli("hunting", NONLINEAR, "--mode", mode, "--speeds", "24:34:5", "--settle", "2",
+        "--measure", "1", "-o", out, "--force")
+    stored = read_tables(out)
+    t = vdsim.hunting(NONLINEAR, cli_range(24.0, 34.0, 5.0), mode=mode, settle=2, measure=1)
+    assert set(t) == set(stored)
+    for name in t:
+        assert_table_equal(t[name], stored[name])
