@@ -11,12 +11,9 @@ endif()
 
 option(VDSIM_BUILD_TESTS "Build the test suite" ON)
 option(VDSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# The Python module (src/python, pybind11) links the same static libraries as the CLI, so they
-# are compiled as position-independent code when it is built.
+# The Python module (src/python, pybind11) links the same static libraries as the CLI; they are
+# compiled as position-independent code then (src/python/CMakeLists.txt).
 option(VDSIM_PYTHON_MODULE "Build the vdsim Python module (pybind11-dev, python3-dev)" ON)
-if(VDSIM_PYTHON_MODULE AND NOT VDSIM_SANITIZE AND NOT VDSIM_FUZZ)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-endif()
 
 add_compile_options(-Wall -Wextra)
 if(VDSIM_SANITIZE)

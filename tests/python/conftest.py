@@ -31,7 +31,3 @@ def cli():
         return p
 
     return run
-
-
-def config_path(name):
-    return ROOT / "configs" / name
