@@ -3,7 +3,10 @@
 # same library functions as the CLI. In the build tree the package is assembled in
 # <build>/python, so `PYTHONPATH=build/release/python` imports it; `cmake --install` puts it in
 # <prefix>/${VDSIM_PYTHON_INSTALL_DIR}.
-pybind11_add_module(vdsim_python MODULE vdsim_module.cpp memory_recorder.cpp callback_profile.cpp)
+# NO_EXTRAS: no link-time optimisation (it only slows the build and warns; the engine is in the
+# static libraries) and no stripping.
+pybind11_add_module(vdsim_python MODULE NO_EXTRAS vdsim_module.cpp memory_recorder.cpp
+                    callback_profile.cpp)
 target_link_libraries(vdsim_python PRIVATE vdsim_io_config vdsim_io_hdf5 vdsim_analysis
                                            vdsim_studies)
 # A shared module needs position-independent objects: the libraries it links are built so (for
