@@ -49,6 +49,7 @@ find_package(fmt REQUIRED)
 # --- Libraries, in link-graph order: each sees only what it lists ---
 add_subdirectory(src/core)          # Eigen only
 add_subdirectory(models/elements)   # core
+add_subdirectory(models/contact)    # core + elements: contact geometry from profiles
 add_subdirectory(models/rail)       # core + elements
 add_subdirectory(models/road)       # core + elements
 add_subdirectory(src/excitation)    # core

@@ -85,3 +85,8 @@ vdsim_test(unit/test_ride_filters vdsim_analysis)
 vdsim_test(unit/test_ride_indices vdsim_analysis)
 vdsim_test(unit/test_ride_config vdsim_io_config)
 vdsim_test(unit/test_ride_table vdsim_io_hdf5)
+
+# Contact geometry from wheel/rail profiles (models/contact, io/wheel_rail_profile_files).
+vdsim_test(unit/test_contact_profiles vdsim_contact)
+vdsim_test(models/test_profile_contact vdsim_contact)
+vdsim_test(unit/test_wheel_rail_profile_files vdsim_io_config)

@@ -7,3 +7,7 @@ target_include_directories(vdsim_io_hdf5 PRIVATE ${HDF5_INCLUDE_DIRS})
 add_library(vdsim_io_config config_node.cpp run_config.cpp model_factory.cpp profile_reader.cpp spectrum_spec.cpp program_config.cpp contact_table_reader.cpp wheel_rail_config.cpp profile_files.cpp profile_spec.cpp bogie_config.cpp semitrailer_config.cpp sweep_config.cpp pitch_plane_config.cpp)
 target_link_libraries(vdsim_io_config PUBLIC vdsim_studies vdsim_rail vdsim_road vdsim_excitation vdsim_sim vdsim_analysis
   PRIVATE yaml-cpp::yaml-cpp fmt::fmt HDF5::HDF5)
+
+# Contact geometry from wheel/rail profiles (`geometry: {type: profiles}`, `vdsim contact`).
+target_sources(vdsim_io_config PRIVATE wheel_rail_profile_files.cpp profile_geometry_config.cpp)
+target_link_libraries(vdsim_io_config PUBLIC vdsim_contact)

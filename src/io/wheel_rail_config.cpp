@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/contact_table_reader.hpp"
+#include "io/profile_geometry_config.hpp"
 #include "models/elements/contact.hpp"
 #include "models/elements/creep.hpp"
 
@@ -38,7 +39,7 @@ rail::WheelRailOptions read_wheel_rail_options(ConfigNode& wr, const WheelRailDe
   }
   if (auto g = wr.child("geometry", false)) {
     const std::string type =
-        g->string("type", true, {"conical", "polynomial", "table"}).value_or("conical");
+        g->string("type", true, {"conical", "polynomial", "table", "profiles"}).value_or("conical");
     try {
       if (type == "conical") {
         // The cone of the vehicle's conicity; kg from the cards unless an axle load is meant
@@ -57,6 +58,8 @@ rail::WheelRailOptions read_wheel_rail_options(ConfigNode& wr, const WheelRailDe
         if (a1)
           o.geometry = std::make_shared<elements::PolynomialProfileGeometry>(
               *a1, aN.value_or(0.0), n, d0, d.contact_half_distance, d.rolling_radius, ktg);
+      } else if (type == "profiles") {  // io/profile_geometry_config.hpp
+        o.geometry = make_profile_geometry(*g, {d.rolling_radius, o.axle_load});
       } else {
         const auto file = g->string("file", true);
         g->string("format", false, {"dytsi"});

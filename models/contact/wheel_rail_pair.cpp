@@ -1,0 +1,512 @@
+// Contact search and quasi-elastic equilibrium of a wheelset on two profiles (the derivations
+// are in wheel_rail_pair.hpp).
+#include "models/contact/wheel_rail_pair.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "models/contact/hertz.hpp"
+#include "models/elements/creep.hpp"
+
+namespace vdsim::contact {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Minima of the gap separated by a bump lower than this are one (numerical twins), m.
+constexpr double kMergeBump = 1e-9;
+// Prominence over which a contact zone's spring fades in (m): small against the Hertz
+// approach of a wheel load (~0.1 mm), large against the spline's noise.
+constexpr double kProminence = 1e-5;
+// Candidates more than this above the lowest gap cannot carry load (Hertz approaches of
+// wheel/rail contacts are a fraction of a millimetre), so they are not followed (m).
+constexpr double kCandidateWindow = 5e-4;
+// Smallest lateral curvature sum used for Hertz (1/m): a conformal or slightly concave gap
+// (flange root) would give an unbounded ellipse.
+constexpr double kMinCurvatureSum = 0.5;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(8);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+struct WheelRailPair::Candidate {
+  double s = 0, sr = 0;         // wheel and rail profile coordinates
+  double G = 0;                 // gap − z0 (m)
+  double dGdphi = 0, dGdy = 0;  // partial derivatives at fixed s
+  double Y = 0, Zr = 0;         // lateral position, height − z0
+  double R = 0, b = 0;          // radius and distance from the centre
+  double wdz = 0, wd2z = 0;     // wheel profile slope and curvature
+  double Hp = 0, Hpp = 0;       // rail height slope and second derivative (track frame)
+  double Kv = 0;                // vertical Hertz stiffness, N/m^{3/2}
+  double A = 0, B = 0;
+};
+
+WheelRailPair::WheelRailPair(const ProfilePoints& wheel, const ProfilePoints& rail,
+                             const PairSettings& s)
+    : set_(s),
+      wheel_(wheel, s.smoothing_length, s.max_slope),
+      rail_(rotated(rail, s.inclination), s.smoothing_length, s.max_slope) {
+  auto bad = [](const std::string& what, double v) {
+    throw Error("wheel/rail profiles: " + what + ", got " + num(v) + ".");
+  };
+  if (!(s.gauge > 0.0) || !std::isfinite(s.gauge)) bad("the gauge must be > 0 m", s.gauge);
+  if (!(s.gauge_depth > 0.0)) bad("the gauge depth must be > 0 m", s.gauge_depth);
+  if (!(s.flange_back_distance > 0.0))
+    bad("the flange-back distance must be > 0 m", s.flange_back_distance);
+  if (!(s.rolling_radius > 0.0)) bad("the rolling radius must be > 0 m", s.rolling_radius);
+  if (!(s.axle_load > 0.0) || !std::isfinite(s.axle_load))
+    bad("the axle load must be > 0 N", s.axle_load);
+  if (!(s.young_modulus > 0.0)) bad("Young's modulus must be > 0 Pa", s.young_modulus);
+  if (!(s.poisson_ratio >= 0.0 && s.poisson_ratio < 0.5))
+    bad("Poisson's ratio must be in [0, 0.5)", s.poisson_ratio);
+  if (!(s.scan_step > 0.0 && s.scan_step <= 1e-3))
+    bad("the scan step must be in (0, 1 mm]", s.scan_step);
+  if (!(std::abs(s.inclination) < 0.2))
+    bad("the rail inclination must be below 0.2 rad", s.inclination);
+
+  // Rail top and gauge point on the polyline of the (rotated) points.
+  const ProfilePoints r = rotated(rail, s.inclination);
+  std::size_t top = 0;
+  for (std::size_t i = 1; i < r.z.size(); ++i)
+    if (r.z[i] < r.z[top]) top = i;
+  top_s_ = r.s[top];
+  top_z_ = r.z[top];
+  const double zg = top_z_ + s.gauge_depth;
+  bool found = false;
+  for (std::size_t i = top; i > 0; --i)
+    if (r.z[i - 1] >= zg) {  // crossing between i−1 and i
+      const double w = (zg - r.z[i]) / (r.z[i - 1] - r.z[i]);
+      gauge_s_ = r.s[i] + w * (r.s[i - 1] - r.s[i]);
+      found = true;
+      break;
+    }
+  if (!found)
+    throw InputError({{rail.origin, rail.line.empty() ? 0 : rail.line.front(), 0, "",
+                       "the rail profile does not reach " + num(s.gauge_depth * 1e3) +
+                           " mm below its top on the gauge side (negative s), so the gauge "
+                           "point is not defined; is the profile mirrored?"}});
+  // The wheel's back face and its flange side.
+  back_s_ = s.flange_back_at ? *s.flange_back_at : wheel.s.front();
+  std::size_t tip = 0;
+  for (std::size_t i = 1; i < wheel.z.size(); ++i)
+    if (wheel.z[i] > wheel.z[tip]) tip = i;
+  if (wheel.s[tip] > 0.5 * (wheel.s.front() + wheel.s.back()))
+    throw InputError({{wheel.origin, wheel.line.empty() ? 0 : wheel.line[tip], 0, "",
+                       "the wheel's flange (its largest radius, here) is on the field side "
+                       "(positive s); the profile frame has the flange at negative s: mirror "
+                       "the wheel profile"}});
+  b0_ = 0.5 * s.flange_back_distance - back_s_;
+  // The wheel's scan points and radii, computed once.
+  const int K =
+      std::max(2, static_cast<int>(std::floor((wheel_.end() - wheel_.begin()) / s.scan_step)));
+  scan_ds_ = (wheel_.end() - wheel_.begin()) / K;
+  scan_R_.resize(static_cast<std::size_t>(K) + 1);
+  for (int k = 0; k <= K; ++k)
+    scan_R_[k] = s.rolling_radius + wheel_.at(wheel_.begin() + k * scan_ds_).z;
+}
+
+double WheelRailPair::shear_modulus() const {
+  return set_.young_modulus / (2.0 * (1.0 + set_.poisson_ratio));
+}
+
+void WheelRailPair::candidates(double y, double phi, std::vector<Candidate>& out) const {
+  out.clear();
+  const double c = std::cos(phi), sn = std::sin(phi);
+  const double r0 = set_.rolling_radius, hg = 0.5 * set_.gauge;
+  const double s0 = wheel_.begin();
+  const int K = static_cast<int>(scan_R_.size()) - 1;
+  const double ds = scan_ds_;
+  // Gap on the scan (kInf where the rail is not below the wheel point).
+  thread_local std::vector<double> g;
+  g.assign(static_cast<std::size_t>(K) + 1, kInf);
+  double gmin = kInf;
+  for (int k = 0; k <= K; ++k) {
+    const double R = scan_R_[k], b = b0_ + s0 + k * ds;
+    const double Y = y + b * c + R * sn;
+    const double sr = Y - hg + gauge_s_;
+    if (sr < rail_.begin() || sr > rail_.end()) continue;
+    const double H = top_z_ - rail_.at(sr).z;
+    g[k] = (b * sn - R * c) - H;
+    gmin = std::min(gmin, g[k]);
+  }
+  if (!std::isfinite(gmin)) return;
+  // Discrete local minima within the window (numerical twins across bumps below 1 nm are one),
+  // each with its topographic prominence: the rise to the lowest pass towards a lower minimum
+  // (infinite for the lowest). A minimum is born or dies (fold) with zero prominence, so its
+  // spring is faded in over the first kProminence of prominence: the load moves continuously
+  // between contact zones instead of jumping when a zone appears inside a penetrated region.
+  std::vector<int> mins;
+  for (int k = 0; k <= K; ++k) {
+    const double gk = g[k];
+    if (!(gk <= gmin + kCandidateWindow)) continue;
+    const double gl = k > 0 ? g[k - 1] : kInf, gr = k < K ? g[k + 1] : kInf;
+    if (!(gk <= gl && gk < gr)) continue;
+    if (!mins.empty()) {
+      const int p = mins.back();
+      double bump = -kInf;
+      for (int j = p + 1; j < k; ++j) bump = std::max(bump, g[j]);
+      if (bump - std::max(g[p], gk) < kMergeBump) {
+        if (gk < g[p]) mins.back() = k;
+        continue;
+      }
+    }
+    mins.push_back(k);
+  }
+  std::vector<double> weight(mins.size(), 1.0);
+  for (std::size_t m = 0; m < mins.size(); ++m) {
+    const int k = mins[m];
+    double pass = kInf;
+    for (int dir : {-1, 1}) {
+      double top = g[k];
+      for (int j = k + dir; j >= 0 && j <= K; j += dir) {
+        if (!std::isfinite(g[j])) break;
+        top = std::max(top, g[j]);
+        if (g[j] < g[k]) {
+          pass = std::min(pass, top);
+          break;
+        }
+      }
+    }
+    weight[m] = std::clamp((pass - g[k]) / kProminence, 0.0, 1.0);
+  }
+  for (std::size_t m = 0; m < mins.size(); ++m) {
+    const int k = mins[m];
+    if (weight[m] <= 0.0) continue;
+    Candidate cd;
+    double s = s0 + k * ds;
+    const double lo = s0 + std::max(0, k - 1) * ds, hi = s0 + std::min(K, k + 1) * ds;
+    (void)r0;
+    CurvePoint w, rp;
+    for (int it = 0; it < 8; ++it) {
+      w = wheel_.at(s);
+      const double R = r0 + w.z, b = b0_ + s;
+      const double Y = y + b * c + R * sn;
+      rp = rail_.at(Y - hg + gauge_s_);
+      const double Hp = -rp.dz, Hpp = -rp.d2z;
+      const double Yp = c + w.dz * sn, Zp = sn - w.dz * c;
+      const double gp = Zp - Hp * Yp;
+      const double gpp = -w.d2z * c - Hpp * Yp * Yp - Hp * w.d2z * sn;
+      if (!(gpp > 0.0) || k == 0 || k == K) break;
+      const double sn_new = std::clamp(s - gp / gpp, lo, hi);
+      const bool done = std::abs(sn_new - s) < 1e-13;
+      s = sn_new;
+      if (done) break;
+    }
+    w = wheel_.at(s);
+    cd.s = s;
+    cd.R = r0 + w.z;
+    cd.b = b0_ + s;
+    cd.Y = y + cd.b * c + cd.R * sn;
+    cd.sr = cd.Y - hg + gauge_s_;
+    if (cd.sr < rail_.begin() || cd.sr > rail_.end()) continue;
+    rp = rail_.at(cd.sr);
+    cd.Hp = -rp.dz;
+    cd.Hpp = -rp.d2z;
+    cd.wdz = w.dz;
+    cd.wd2z = w.d2z;
+    cd.Zr = cd.b * sn - cd.R * c;
+    cd.G = cd.Zr - (top_z_ - rp.z);
+    cd.dGdphi = (cd.b * c + cd.R * sn) - cd.Hp * (-cd.b * sn + cd.R * c);
+    cd.dGdy = -cd.Hp;
+    // Hertz curvature sums: rolling direction cos γ_w / r (rail straight), across the sum of the
+    // two profile curvatures (positive convex).
+    const double cw = 1.0 / std::sqrt(1.0 + w.dz * w.dz);
+    cd.A = 0.5 * cw / cd.R;
+    const double kw = -w.d2z * cw * cw * cw;
+    const double kr = -cd.Hpp / std::pow(1.0 + cd.Hp * cd.Hp, 1.5);
+    cd.B = std::max(0.5 * (kw + kr), kMinCurvatureSum);
+    const double K =
+        hertz_contact(cd.A, cd.B, 0.0, set_.young_modulus, set_.poisson_ratio).stiffness;
+    const double ct = 1.0 / std::sqrt(1.0 + cd.Hp * cd.Hp);  // cos γt
+    cd.Kv = weight[m] * K * std::pow(ct, 2.5);
+    out.push_back(cd);
+  }
+}
+
+namespace {
+
+// Depth d = −z0 at which one wheel's springs carry the vertical load P:
+// Σ Kv (d − G)_+^{3/2} = P (monotone, convex in d; Newton from above converges monotonically).
+template <class C>
+double solve_depth(const std::vector<C>& cands, double P) {
+  double gmin = kInf, kv = 0.0;
+  for (const auto& c : cands)
+    if (c.G < gmin) gmin = c.G, kv = c.Kv;
+  double d = gmin + std::pow(P / kv, 2.0 / 3.0);
+  for (int it = 0; it < 60; ++it) {
+    double f = -P, fp = 0.0;
+    for (const auto& c : cands) {
+      const double p = d - c.G;
+      if (p > 0.0) {
+        const double sp = std::sqrt(p);
+        f += c.Kv * p * sp;
+        fp += 1.5 * c.Kv * sp;
+      }
+    }
+    const double step = f / fp;
+    d -= step;
+    if (std::abs(step) < 1e-16 + 1e-13 * std::abs(d)) break;
+  }
+  return d;
+}
+
+// Stiffness-weighted ∂g/∂φ of one wheel's points at depth d, i.e. −∂d/∂φ of the wheel (right
+// wheel: of the real roll, so the mirrored ∂G̃/∂φ̃ changes sign).
+template <class C>
+double mean_slope(const std::vector<C>& cands, double d, bool mirrored) {
+  double P = 0.0, m = 0.0;
+  for (const auto& c : cands)
+    if (d > c.G) {
+      const double p = c.Kv * std::sqrt(d - c.G);
+      P += p;
+      m += p * c.dGdphi;
+    }
+  return (mirrored ? -1.0 : 1.0) * m / P;
+}
+
+// Root of f near `guess`: bracket by steps growing from 2e-6 rad, then Illinois to 1e-14 rad.
+template <class F>
+double find_root(F& f, double guess, double y) {
+  double a = guess, fa = f(a);
+  if (fa == 0.0) return a;
+  double b = a, fb = fa;
+  bool ok = false;
+  for (double h = 2e-6; h < 0.3 && !ok; h *= 4.0)
+    for (double sgn : {fa > 0 ? -1.0 : 1.0, fa > 0 ? 1.0 : -1.0}) {
+      const double x = guess + sgn * h;
+      const double fx = f(x);
+      if ((fx > 0) != (fa > 0) || fx == 0.0) {
+        b = x, fb = fx, ok = true;
+        break;
+      }
+    }
+  if (!ok)
+    throw Error("wheel/rail profiles: no roll found at lateral shift " + num(y * 1e3) +
+                " mm that lets both wheels touch their rails (searched to 0.3 rad).");
+  int side = 0;
+  for (int it = 0; it < 200 && std::abs(b - a) > 1e-14 && fb != 0.0; ++it) {
+    const double x = (a * fb - b * fa) / (fb - fa);
+    const double fx = f(x);
+    if ((fx > 0) == (fb > 0)) {
+      b = x, fb = fx;
+      if (side == -1) fa *= 0.5;
+      side = -1;
+    } else {
+      a = b, fa = fb;
+      b = x, fb = fx;
+      side = 1;
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+ShiftResult WheelRailPair::solve(double y, double roll_guess) const {
+  const double W = set_.axle_load;
+  std::vector<Candidate> L, R;
+  double dL = 0.0, dR = 0.0;
+  // The kinematics: each wheel pressed into its rail by the static wheel load W/2 (the usual
+  // assumption of contact tables; the axle boxes carry the rest of the roll moment), both at
+  // the same centre height: d_L(φ) − d_R(φ) = 0 (d = −z0 for each wheel).
+  const double P0 = 0.5 * W;
+  auto mismatch = [&](double phi) {
+    candidates(y, phi, L);
+    candidates(-y, -phi, R);
+    if (L.empty() || R.empty())
+      throw Error("wheel profile '" + wheel_.origin() + "' does not reach the rail '" +
+                  rail_.origin() + "' at lateral shift " + num(y * 1e3) + " mm (roll " + num(phi) +
+                  " rad): the " + (L.empty() ? "left" : "right") +
+                  " wheel is nowhere above the rail; check the gauge, the flange-back distance "
+                  "and the profiles' lateral frames.");
+    dL = solve_depth(L, P0);
+    dR = solve_depth(R, P0);
+    return dL - dR;
+  };
+  const double phi = find_root(mismatch, roll_guess, y);
+  // At a fold of the rigid kinematics (a jump of the contact from one zone to another with no
+  // continuous path, e.g. flange root → flange face) the mismatch changes sign without a root:
+  // the row is marked, and left out of the models' table.
+  const double miss = mismatch(phi);  // candidates and depths at the root
+  // The loads: vertical and roll balance of the normals with the axle load W at the centre and
+  // no roll moment from the axle boxes, P_L m_L + P_R m_R = 0, P_L + P_R = W, m the
+  // spring-weighted ∂g/∂φ of each wheel's points. These are the loads whose lateral
+  // components equal −dU/dy (virtual work along the two-contact constraint). P_R < 0 means
+  // the right wheel would lift unless the axle boxes hold it down (a flange contact whose
+  // normal passes below the centre; flange climbing territory).
+  const double mL = mean_slope(L, dL, false), mR = mean_slope(R, dR, true);
+  const double PL = std::abs(mR - mL) > 1e-12 ? W * mR / (mR - mL) : 0.5 * W;
+  const double PR = W - PL;
+  ShiftResult r;
+  r.y = y;
+  r.roll = phi;
+  r.continuous = std::abs(miss) < 1e-9;
+  r.centre_height = -0.5 * (dL + dR);
+  r.left = finish(L, dL, phi, false, PL);
+  r.right = finish(R, dR, -phi, true, PR);
+  for (const auto* w : {&r.left, &r.right})
+    for (const auto& p : w->points) r.lateral_force += p.lateral_force;
+  // The approach of each wheel: its depth below its points' gaps (vertical), averaged with the
+  // stiffness weights of the load split. The rigid profiles' centre height z0 + approach is
+  // what the axle load's potential follows (the Hertz approach itself changes with the contact
+  // curvature along y and is no part of the geometry).
+  auto approach = [](const std::vector<Candidate>& cs, double d) {
+    double sw = 0.0, sa = 0.0;
+    for (const auto& c : cs)
+      if (d > c.G) {
+        const double w = c.Kv * std::sqrt(d - c.G);
+        sw += w;
+        sa += w * (d - c.G);
+      }
+    return sa / sw;
+  };
+  r.approach = 0.5 * (approach(L, dL) + approach(R, dR));
+  r.potential = W * (r.centre_height + r.approach);
+  return r;
+}
+
+WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d, double phi,
+                                   bool mirrored, double load) const {
+  WheelContact w;
+  const double nu = set_.poisson_ratio, E = set_.young_modulus;
+  // The springs, at the wheel's static load W/2, fix the approach d. The wheel's balanced load
+  // `load` is shared among its points in proportion to their contact stiffness dP/dδ =
+  // (3/2) Kv √δ at that approach: the split for which the points' normals add up to the
+  // constraint force of the wheel's elastic gap function −d(φ, y) (∂d/∂θ is the same
+  // stiffness-weighted mean of the points' ∂g/∂θ), so that their lateral components equal
+  // −W dz0/dy exactly (virtual work). It tends to the rigid single-point load away from
+  // two-point contact and brings a new point's load in from zero.
+  double stiffness_total = 0.0;
+  for (const auto& c : cands)
+    if (d > c.G) stiffness_total += c.Kv * std::sqrt(d - c.G);
+  for (const auto& c : cands) {
+    const double dv = d - c.G;
+    if (!(dv > 0.0)) continue;
+    ContactPoint p;
+    p.s_wheel = c.s;
+    p.s_rail = c.sr;
+    p.lateral = c.Y;
+    p.height = c.Zr - d;
+    p.rolling_radius = c.R;
+    p.contact_position = c.b;
+    p.angle_track = std::atan(c.Hp);
+    p.angle = p.angle_track - phi;
+    const double ct = std::cos(p.angle_track);
+    const double spring = c.Kv * dv * std::sqrt(dv);
+    p.vertical_force = load * c.Kv * std::sqrt(dv) / stiffness_total;
+    p.normal_force = p.vertical_force / ct;
+    p.penetration = dv * ct;
+    p.lateral_force = (mirrored ? -1.0 : 1.0) * p.vertical_force * c.dGdy;
+    p.curvature_wheel = -c.wd2z / std::pow(1.0 + c.wdz * c.wdz, 1.5);
+    p.curvature_rail = -c.Hpp / std::pow(1.0 + c.Hp * c.Hp, 1.5);
+    p.A = c.A;
+    p.B = c.B;
+    const HertzContact h = hertz_contact(c.A, c.B, spring / ct, E, nu);  // the spring's load
+    p.a = h.a;
+    p.b = h.b;
+    const auto k = elements::kalker_coefficients(std::clamp(h.a / h.b, 0.05, 20.0), nu);
+    p.c11 = k.c11;
+    p.c22 = k.c22;
+    p.c23 = k.c23;
+    w.points.push_back(p);
+  }
+  std::sort(w.points.begin(), w.points.end(), [](const ContactPoint& x, const ContactPoint& y) {
+    return x.normal_force > y.normal_force;
+  });
+  if (w.points.empty()) return w;
+  ContactPoint& e = w.equivalent;
+  e = w.points.front();
+  double N = 0.0, sx = 0.0, sz = 0.0, r = 0.0, b = 0.0, Y = 0.0, f1 = 0, f2 = 0, f3 = 0, P = 0,
+         F = 0;
+  for (const auto& p : w.points) {
+    N += p.normal_force;
+    P += p.vertical_force;
+    F += p.lateral_force;
+    sx += p.normal_force * std::sin(p.angle_track);
+    sz += p.normal_force * std::cos(p.angle_track);
+    r += p.normal_force * p.rolling_radius;
+    b += p.normal_force * p.contact_position;
+    Y += p.normal_force * p.lateral;
+    f1 += p.a * p.b * p.c11;
+    f2 += p.a * p.b * p.c22;
+    f3 += std::pow(p.a * p.b, 1.5) * p.c23;
+  }
+  e.normal_force = N;
+  e.vertical_force = P;
+  e.lateral_force = F;
+  e.angle_track = std::atan2(sx, sz);
+  e.angle = e.angle_track - phi;
+  e.rolling_radius = r / N;
+  e.contact_position = b / N;
+  e.lateral = Y / N;
+  // Height of the equivalent wheel point, so that a table reader recovers the roll from the
+  // two wheels' heights, positions and radii exactly (contact_table_reader.cpp).
+  e.height = -d + e.contact_position * std::sin(phi) - e.rolling_radius * std::cos(phi);
+  e.c11 = f1 / (e.a * e.b);
+  e.c22 = f2 / (e.a * e.b);
+  e.c23 = f3 / std::pow(e.a * e.b, 1.5);
+  return w;
+}
+
+std::vector<ShiftResult> WheelRailPair::sweep(const std::vector<double>& y) const {
+  const std::size_t n = y.size();
+  std::vector<ShiftResult> out(n);
+  if (n == 0) return out;
+  for (std::size_t i = 1; i < n; ++i)
+    if (!(y[i] > y[i - 1])) throw Error("wheel/rail sweep: the shifts must increase.");
+  std::size_t i0 = 0;
+  for (std::size_t i = 1; i < n; ++i)
+    if (std::abs(y[i]) < std::abs(y[i0])) i0 = i;
+  out[i0] = solve(y[i0], 0.0);
+  for (std::size_t i = i0 + 1; i < n; ++i) out[i] = solve(y[i], out[i - 1].roll);
+  for (std::size_t i = i0; i-- > 0;) out[i] = solve(y[i], out[i + 1].roll);
+  return out;
+}
+
+elements::ContactTable to_contact_table(const std::vector<ShiftResult>& sw,
+                                        const std::string& origin) {
+  if (sw.size() < 2 || !(sw.front().y <= 0.0 && sw.back().y >= 0.0))
+    throw Error("wheel/rail table '" + origin + "': the shifts must span zero.");
+  std::size_t hi = 1;
+  while (hi + 1 < sw.size() && sw[hi].y < 0.0) ++hi;
+  const double w = (0.0 - sw[hi - 1].y) / (sw[hi].y - sw[hi - 1].y);
+  const double r0 = (1 - w) * sw[hi - 1].left.equivalent.rolling_radius +
+                    w * sw[hi].left.equivalent.rolling_radius;
+  elements::ContactTable t;
+  t.origin = origin;
+  t.rolling_radius = r0;
+  for (const auto& s : sw) {
+    if (!s.continuous) continue;
+    const ContactPoint &L = s.left.equivalent, &R = s.right.equivalent;
+    t.u.push_back(s.y);
+    t.delta_r_left.push_back(L.rolling_radius - r0);
+    t.delta_r_right.push_back(R.rolling_radius - r0);
+    t.gamma_left.push_back(L.angle);
+    t.gamma_right.push_back(R.angle);
+    t.roll.push_back(s.roll);
+    t.contact_position_left.push_back(L.contact_position);
+    t.contact_position_right.push_back(R.contact_position);
+    t.semi_axis_a_left.push_back(L.a);
+    t.semi_axis_a_right.push_back(R.a);
+    t.semi_axis_b_left.push_back(L.b);
+    t.semi_axis_b_right.push_back(R.b);
+    t.c11_left.push_back(L.c11);
+    t.c11_right.push_back(R.c11);
+    t.c22_left.push_back(L.c22);
+    t.c22_right.push_back(R.c22);
+    t.c23_left.push_back(L.c23);
+    t.c23_right.push_back(R.c23);
+    t.normal_force_left.push_back(L.normal_force);
+    t.normal_force_right.push_back(R.normal_force);
+  }
+  return t;
+}
+
+}  // namespace vdsim::contact

@@ -1,0 +1,164 @@
+// Rigid-profile contact geometry of a wheelset on a track, from one wheel and one rail profile
+// (mirrored for the right-hand side), with quasi-elastic (Hertzian) load sharing so that
+// two-point contact — tread and flange, or two tread zones — is detected and carried through
+// continuously instead of as a jump.
+//
+// Placement (PairSettings). Track frame: Y lateral, positive to the LEFT; Z up; Z = 0 at the top
+// of the rails. The rail profile (frame of profile_curve.hpp: s to the field side, z down) is
+// first rotated by the inclination (towards the track centre), then its top (smallest z) and its
+// gauge point — the gauge-side point `gauge_depth` below the top, on the polyline of the
+// points — are found; the left rail is placed with its gauge point at Y = gauge/2 and its top
+// at Z = 0, the right rail is its mirror image. The wheel profile's s and z are the lateral
+// position from its flange back face and the radius increment: a wheel point at s lies
+// b(s) = flange_back_distance/2 + (s − s_back) from the wheelset centre, at radius
+// r(s) = rolling_radius + z(s), where s_back is `flange_back_at` (the profile coordinate of the
+// back face; default the profile's innermost point).
+//
+// Kinematics. The wheelset (centre at lateral y, height z0, roll φ positive when the left wheel
+// rises) carries the left wheel point (b, −r) of its own frame to
+//   Y = y + b cos φ + r sin φ,   Z = z0 + b sin φ − r cos φ,
+// and the right wheel point (−b, −r) likewise; so the right wheel at (y, φ) is the left wheel
+// of the mirror image at (−y, −φ), which is how it is computed. The vertical gap of a wheel
+// point above the rail below it is g = Z − H(Y), H the rail height. For a given φ the gaps of
+// all points shift together with z0, so per wheel the candidate contacts are the local minima
+// of g(s) over the wheel (found on a scan of step `scan_step`, then refined by Newton on
+// dg/ds = 0 with the spline's curvature); minima separated by a bump lower than 1 µm count as
+// one.
+//
+// Load sharing (quasi-elastic). Each candidate j is a Hertz spring in its own normal direction,
+// N_j = K_j δn_j^{3/2} (hertz.hpp, with the curvatures at the point), δn_j = δv_j cos γt_j for a
+// vertical penetration δv_j = −g_j and a track-frame contact angle γt_j; its vertical share is
+// P_j = N_j cos γt_j. The wheelset's potential energy under the axle load W is
+//   U(y; z0, φ) = W z0 + Σ_j (2/5) P_j δv_j                       (gravity + Hertz energy)
+// and the equilibrium at a shift y minimises U over (z0, φ): ∂U/∂z0 = W − Σ P_j = 0 (the load is
+// carried) and ∂U/∂φ = −Σ P_j ∂g_j/∂φ = 0 (no roll moment). It is solved as a root in φ of the
+// roll moment, with z0 solved for each φ (monotone in z0; Newton from above). Two-point contact
+// is simply two candidates of one wheel with δv > 0 at equilibrium.
+//
+// Gravitational force, two ways (the test checks they agree). By the envelope theorem the
+// lateral force the rails exert on the wheelset held at y is F(y) = −dU*/dy, U*(y) = min U, and
+// also F = −Σ_j ∂U/∂y|_(z0,φ) = Σ_j P_j ∂g_j/∂y = −Σ_j P_j tan γt_j (left; mirrored right):
+// the lateral components of the contact normals. Being a sum over loads that come and go
+// continuously, it is continuous through two-point contact; on rigid (very stiff) contact it
+// tends to Weinstock's −W dz0/dy (3-4, 3-5). The rise of the centre is z0(y) − z0(0).
+//
+// Per contact point: principal curvatures (rolling direction: the wheel's cos γ / r, the rail
+// straight; across: the two profile curvatures), Hertz a, b under the point's normal load, and
+// Kalker's C11, C22, C23 (elements::kalker_coefficients; a/b clamped to the table's
+// 0.05 … 20 — the conformal flange-root contacts fall outside, and Hertz is poor there anyway).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "models/contact/profile_curve.hpp"
+#include "models/elements/contact.hpp"
+
+namespace vdsim::contact {
+
+struct PairSettings {
+  double inclination = 0.0;              // rad, rail cant applied to the rail profile (0: none,
+                                         // or built into the file)
+  double gauge = 1.435;                  // m, between the gauge points
+  double gauge_depth = 0.014;            // m below the rail top
+  double flange_back_distance = 1.360;   // m, between the wheels' flange back faces
+  std::optional<double> flange_back_at;  // m, wheel-profile s of the back face
+  double rolling_radius = 0.460;         // m, wheel radius where the wheel profile has z = 0
+  double smoothing_length = 0.0;         // m, profile_curve.hpp (0: interpolate)
+  double axle_load = 0.0;                // N, static load carried by the wheelset (> 0)
+  double young_modulus = 2.1e11;         // Pa (wheel and rail steel)
+  double poisson_ratio = 0.28;
+  double scan_step = 1e-4;  // m, wheel sampling of the contact search
+  double max_slope = 10.0;  // profile_curve.hpp: steeper ends are cut away
+};
+
+struct ContactPoint {
+  double s_wheel = 0.0, s_rail = 0.0;      // profile coordinates (m)
+  double lateral = 0.0, height = 0.0;      // Y, Z in the track frame (m; mirrored frame: see
+                                           // WheelContact)
+  double rolling_radius = 0.0;             // m
+  double contact_position = 0.0;           // b: distance from the wheelset centre, wheelset frame
+  double angle = 0.0;                      // contact angle, wheelset frame (rad, + towards the
+                                           // track centre)
+  double angle_track = 0.0;                // the same in the track frame
+  double penetration = 0.0;                // normal approach δn, m
+  double normal_force = 0.0;               // N
+  double vertical_force = 0.0;             // P, N
+  double lateral_force = 0.0;              // on the wheelset, + to the left, N
+  double curvature_wheel = 0.0;            // across the rolling direction, 1/m (+: convex)
+  double curvature_rail = 0.0;             // 1/m (+: convex)
+  double A = 0.0, B = 0.0;                 // Hertz curvature sums (1/m)
+  double a = 0.0, b = 0.0;                 // Hertz semi-axes (m; a along the rolling direction)
+  double c11 = 0.0, c22 = 0.0, c23 = 0.0;  // Kalker
+};
+
+// One wheel: its loaded contact points (heaviest first) and the equivalent single contact the
+// models' tables carry: rolling radius, position and height weighted by the normal loads, the
+// angle of the resultant normal force; a and b of the heaviest point with C11, C22 (C23)
+// scaled so that G a b C (G (ab)^{3/2} C23) is the sum over the points (linear creep
+// coefficients add for patches that see the same creepage).
+struct WheelContact {
+  std::vector<ContactPoint> points;
+  ContactPoint equivalent;
+  bool two_point() const { return points.size() >= 2; }
+};
+
+struct ShiftResult {
+  double y = 0.0;            // m
+  double roll = 0.0;         // rad
+  double centre_height = 0;  // z0, m above the rail top
+  double approach = 0.0;     // mean elastic approach of the two wheels (vertical), m
+  double potential = 0.0;    // U = W (z0 + approach): the axle load on the rigid profiles, J
+  double lateral_force = 0;  // Σ of the contact normals' lateral components, N (+ left)
+  // False at a fold of the rigid kinematics: no continuous two-wheel contact exists here (the
+  // contact jumps); the values are those at the jump, and the models' table leaves the row out.
+  bool continuous = true;
+  WheelContact left, right;  // right: values of the right wheel (Y, s as for a left wheel of
+                             // the mirror image: lateral = −Y)
+};
+
+class WheelRailPair {
+ public:
+  WheelRailPair(const ProfilePoints& wheel, const ProfilePoints& rail, const PairSettings& s);
+
+  // Equilibrium at lateral shift y (m). `roll_guess` starts the roll search (continuation).
+  // Throws vdsim::Error (naming the wheel file) when the wheel does not reach the rail.
+  ShiftResult solve(double y, double roll_guess = 0.0) const;
+  // solve() over sorted shifts, continued outwards from the one nearest 0.
+  std::vector<ShiftResult> sweep(const std::vector<double>& y) const;
+
+  const PairSettings& settings() const { return set_; }
+  const ProfileCurve& wheel() const { return wheel_; }
+  const ProfileCurve& rail() const { return rail_; }
+  // Rail profile (rotated) coordinates of its top and gauge point; the wheel's back face.
+  double rail_top_s() const { return top_s_; }
+  double rail_top_z() const { return top_z_; }
+  double gauge_point_s() const { return gauge_s_; }
+  double flange_back_s() const { return back_s_; }
+  // The wheel point s in the wheelset frame: distance from the centre, radius.
+  double wheel_position(double s) const { return b0_ + s; }
+  // Left rail: track lateral Y of rail-profile coordinate s_r, and height H at track Y.
+  double rail_lateral(double s_rail) const { return s_rail - gauge_s_ + 0.5 * set_.gauge; }
+  double shear_modulus() const;
+
+ private:
+  struct Candidate;
+  void candidates(double y, double phi, std::vector<Candidate>& out) const;
+  WheelContact finish(const std::vector<Candidate>& c, double d, double phi, bool mirrored,
+                      double load) const;
+
+  PairSettings set_;
+  ProfileCurve wheel_, rail_;
+  double top_s_ = 0, top_z_ = 0, gauge_s_ = 0, back_s_ = 0, b0_ = 0;
+  std::vector<double> scan_R_;  // wheel radius at the scan points
+  double scan_ds_ = 0;
+};
+
+// The models' table (elements::ContactTable, TabulatedGeometry) from a sweep: Δr about the
+// rolling radius at y = 0, contact angles, roll, contact positions, the patches; rows at a fold
+// (not continuous) are left out, so the table interpolates across the jump.
+elements::ContactTable to_contact_table(const std::vector<ShiftResult>& sweep,
+                                        const std::string& origin);
+
+}  // namespace vdsim::contact
