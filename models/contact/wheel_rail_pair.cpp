@@ -400,7 +400,8 @@ WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d
     p.angle = p.angle_track - phi;
     const double ct = std::cos(p.angle_track);
     const double spring = c.Kv * dv * std::sqrt(dv);
-    p.vertical_force = load * c.Kv * std::sqrt(dv) / stiffness_total;
+    p.share = c.Kv * std::sqrt(dv) / stiffness_total;
+    p.vertical_force = load * p.share;
     p.normal_force = p.vertical_force / ct;
     p.penetration = dv * ct;
     p.lateral_force = (mirrored ? -1.0 : 1.0) * p.vertical_force * c.dGdy;
@@ -417,23 +418,25 @@ WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d
     p.c23 = k.c23;
     w.points.push_back(p);
   }
-  std::sort(w.points.begin(), w.points.end(), [](const ContactPoint& x, const ContactPoint& y) {
-    return x.normal_force > y.normal_force;
-  });
+  std::sort(w.points.begin(), w.points.end(),
+            [](const ContactPoint& x, const ContactPoint& y) { return x.share > y.share; });
   if (w.points.empty()) return w;
   ContactPoint& e = w.equivalent;
   e = w.points.front();
+  // Weights: each point's share of the wheel's contact stiffness (positive, sum 1; the share
+  // of the load too, whose sign they do not follow).
   double N = 0.0, sx = 0.0, sz = 0.0, r = 0.0, b = 0.0, Y = 0.0, f1 = 0, f2 = 0, f3 = 0, P = 0,
          F = 0;
   for (const auto& p : w.points) {
+    const double wt = p.share;
     N += p.normal_force;
     P += p.vertical_force;
     F += p.lateral_force;
-    sx += p.normal_force * std::sin(p.angle_track);
-    sz += p.normal_force * std::cos(p.angle_track);
-    r += p.normal_force * p.rolling_radius;
-    b += p.normal_force * p.contact_position;
-    Y += p.normal_force * p.lateral;
+    sx += wt * std::sin(p.angle_track);
+    sz += wt * std::cos(p.angle_track);
+    r += wt * p.rolling_radius;
+    b += wt * p.contact_position;
+    Y += wt * p.lateral;
     f1 += p.a * p.b * p.c11;
     f2 += p.a * p.b * p.c22;
     f3 += std::pow(p.a * p.b, 1.5) * p.c23;
@@ -443,9 +446,9 @@ WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d
   e.lateral_force = F;
   e.angle_track = std::atan2(sx, sz);
   e.angle = e.angle_track - phi;
-  e.rolling_radius = r / N;
-  e.contact_position = b / N;
-  e.lateral = Y / N;
+  e.rolling_radius = r;
+  e.contact_position = b;
+  e.lateral = Y;
   // Height of the equivalent wheel point, so that a table reader recovers the roll from the
   // two wheels' heights, positions and radii exactly (contact_table_reader.cpp).
   e.height = -d + e.contact_position * std::sin(phi) - e.rolling_radius * std::cos(phi);

@@ -25,22 +25,33 @@
 // dg/ds = 0 with the spline's curvature); minima separated by a bump lower than 1 µm count as
 // one.
 //
-// Load sharing (quasi-elastic). Each candidate j is a Hertz spring in its own normal direction,
-// N_j = K_j δn_j^{3/2} (hertz.hpp, with the curvatures at the point), δn_j = δv_j cos γt_j for a
-// vertical penetration δv_j = −g_j and a track-frame contact angle γt_j; its vertical share is
-// P_j = N_j cos γt_j. The wheelset's potential energy under the axle load W is
-//   U(y; z0, φ) = W z0 + Σ_j (2/5) P_j δv_j                       (gravity + Hertz energy)
-// and the equilibrium at a shift y minimises U over (z0, φ): ∂U/∂z0 = W − Σ P_j = 0 (the load is
-// carried) and ∂U/∂φ = −Σ P_j ∂g_j/∂φ = 0 (no roll moment). It is solved as a root in φ of the
-// roll moment, with z0 solved for each φ (monotone in z0; Newton from above). Two-point contact
-// is simply two candidates of one wheel with δv > 0 at equilibrium.
+// Kinematics with elastic contact (quasi-elastic). Each candidate j is a Hertz spring,
+// vertical load P_j = Kv_j δv_j^{3/2} for a vertical penetration δv_j = −g_j (Kv from the normal
+// Hertz stiffness of hertz.hpp with the curvatures at the point, times cos^{5/2} γt: the normal
+// approach is δv cos γt and the vertical share of the normal load N cos γt). Each wheel is
+// pressed into its rail by the static wheel load W/2 (the usual assumption of contact tables:
+// the axle boxes carry whatever roll moment is left), which fixes its depth d_w(φ) below the
+// centre: Σ_j P_j = W/2. The roll follows from both wheels at the same centre height,
+// d_L(φ) = d_R(φ) (a root in φ, continued from the previous shift), z0 = −d. A candidate's spring
+// is faded in over its first 10 µm of topographic prominence, so a contact zone that is born
+// or dies (fold of g(s)) inside a penetrated region takes or gives its load continuously.
+// Two-point contact is two candidates of one wheel with δv > 0.
 //
-// Gravitational force, two ways (the test checks they agree). By the envelope theorem the
-// lateral force the rails exert on the wheelset held at y is F(y) = −dU*/dy, U*(y) = min U, and
-// also F = −Σ_j ∂U/∂y|_(z0,φ) = Σ_j P_j ∂g_j/∂y = −Σ_j P_j tan γt_j (left; mirrored right):
-// the lateral components of the contact normals. Being a sum over loads that come and go
-// continuously, it is continuous through two-point contact; on rigid (very stiff) contact it
-// tends to Weinstock's −W dz0/dy (3-4, 3-5). The rise of the centre is z0(y) − z0(0).
+// Loads and the gravitational force. The wheels' loads come from the vertical and roll balance
+// of the normals with W at the centre: P_L m_L + P_R m_R = 0, P_L + P_R = W, m_w = ∂(−d_w)/∂φ
+// (the stiffness-weighted ∂g/∂φ of the wheel's points; P_R < 0: the wheel would lift, a flange
+// contact whose normal passes below the centre). A wheel's load is shared among its points in
+// proportion to their contact stiffness dP/dδ at the common approach. By virtual work along
+// the two-contact constraint, the lateral force the rails exert on the wheelset held at y,
+//   F(y) = Σ P_j ∂g_j/∂y = −Σ_L P_j tan γt_j + (mirrored right),
+// equals −dU/dy for U = W (z0 + approach), the axle load on the rigid profiles (Weinstock's
+// 3-4, 3-5: the elastic approach, which changes with the contact curvature, is added back). The
+// test checks both away from two-point contact; in two-point rows the stiffness split changes
+// along y and the two differ (see the report). F is continuous through two-point contact.
+//
+// Folds. Where the contact has to jump between zones with no continuous two-wheel solution (the
+// S1002 flange root → flange face), d_L − d_R changes sign without a root; such rows are marked
+// (ShiftResult::continuous) and left out of the models' table.
 //
 // Per contact point: principal curvatures (rolling direction: the wheel's cos γ / r, the rail
 // straight; across: the two profile curvatures), Hertz a, b under the point's normal load, and
@@ -84,6 +95,7 @@ struct ContactPoint {
   double angle_track = 0.0;                // the same in the track frame
   double penetration = 0.0;                // normal approach δn, m
   double normal_force = 0.0;               // N
+  double share = 0.0;                      // of the wheel's load (its contact-stiffness share)
   double vertical_force = 0.0;             // P, N
   double lateral_force = 0.0;              // on the wheelset, + to the left, N
   double curvature_wheel = 0.0;            // across the rolling direction, 1/m (+: convex)
@@ -93,11 +105,11 @@ struct ContactPoint {
   double c11 = 0.0, c22 = 0.0, c23 = 0.0;  // Kalker
 };
 
-// One wheel: its loaded contact points (heaviest first) and the equivalent single contact the
-// models' tables carry: rolling radius, position and height weighted by the normal loads, the
-// angle of the resultant normal force; a and b of the heaviest point with C11, C22 (C23)
-// scaled so that G a b C (G (ab)^{3/2} C23) is the sum over the points (linear creep
-// coefficients add for patches that see the same creepage).
+// One wheel: its loaded contact points (largest share first) and the equivalent single contact
+// the models' tables carry: rolling radius, position and angle direction weighted by the
+// points' shares (the angle of the resultant normal where all loads are positive); a and b of the
+// heaviest point with C11, C22 (C23) scaled so that G a b C (G (ab)^{3/2} C23) is the sum over the
+// points (linear creep coefficients add for patches that see the same creepage).
 struct WheelContact {
   std::vector<ContactPoint> points;
   ContactPoint equivalent;

@@ -6,6 +6,7 @@
 // for tools/plot_contact.py) and the DYTSI-format table the models read (-o).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +25,7 @@ namespace vdsim::cli {
 namespace {
 
 struct ContactOptions {
-  std::string spec, csv, profiles_csv, table;
+  std::string spec, csv, profiles_csv, conicity_csv, table;
   std::vector<std::string> overrides;
   bool force = false;
 };
@@ -60,7 +61,8 @@ void write_csv(const std::string& path, const std::vector<contact::ShiftResult>&
     for (int k = 1; k <= 2; ++k)
       f << fmt::format(
           ",{0}{1}_s_wheel [m],{0}{1}_s_rail [m],{0}{1}_lateral [m],{0}{1}_height [m],"
-          "{0}{1}_angle [rad],{0}{1}_radius [m],{0}{1}_normal_force [N],{0}{1}_a [m],"
+          "{0}{1}_angle [rad],{0}{1}_radius [m],{0}{1}_position [m],{0}{1}_normal_force [N],"
+          "{0}{1}_a [m],"
           "{0}{1}_b [m],{0}{1}_c11 [1],{0}{1}_c22 [1],{0}{1}_c23 [1]",
           w, k);
   f << "\n";
@@ -78,12 +80,12 @@ void write_csv(const std::string& path, const std::vector<contact::ShiftResult>&
         if (k < w->points.size()) {
           const auto& p = w->points[k];
           f << fmt::format(
-              ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.5g},"
+              ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.5g},"
               "{:.5g},{:.5g}",
-              p.s_wheel, p.s_rail, p.lateral, p.height, p.angle, p.rolling_radius, p.normal_force,
-              p.a, p.b, p.c11, p.c22, p.c23);
+              p.s_wheel, p.s_rail, p.lateral, p.height, p.angle, p.rolling_radius,
+              p.contact_position, p.normal_force, p.a, p.b, p.c11, p.c22, p.c23);
         } else {
-          f << ",,,,,,,,,,,,";
+          f << ",,,,,,,,,,,,,";
         }
       }
     f << "\n";
@@ -107,6 +109,7 @@ void write_profiles(const std::string& path, const contact::WheelRailPair& pair)
 int run_contact(const ContactOptions& o) {
   refuse_existing(o.csv, o.force, "--csv");
   refuse_existing(o.profiles_csv, o.force, "--profiles-csv");
+  refuse_existing(o.conicity_csv, o.force, "--conicity-csv");
   refuse_existing(o.table, o.force, "-o");
   const io::ProfileGeometrySpec spec = load_spec(o);
   const contact::WheelRailPair pair(spec.wheel, spec.rail, spec.settings);
@@ -189,6 +192,15 @@ int run_contact(const ContactOptions& o) {
   }
   if (!o.csv.empty()) write_csv(o.csv, sw);
   if (!o.profiles_csv.empty()) write_profiles(o.profiles_csv, pair);
+  if (!o.conicity_csv.empty()) {
+    std::ofstream f(o.conicity_csv);
+    if (!f) throw InputError({{o.conicity_csv, 0, 0, "--conicity-csv", "cannot write the file"}});
+    f << "amplitude [m],harmonic [1],kinematic [1]\n";
+    const double top = std::min(y.back(), -y.front());
+    for (double a = 0.25e-3; a <= top + 1e-12; a += 0.25e-3)
+      f << fmt::format("{:.6g},{:.6g},{:.6g}\n", a, contact::equivalent_conicity_harmonic(y, dr, a),
+                       contact::equivalent_conicity_kinematic(y, dr, a, l, L.rolling_radius));
+  }
   if (!o.table.empty())
     io::write_dytsi_contact_table(o.table, sw,
                                   "vdsim contact " + o.spec + ": " + spec.wheel.origin + " on " +
@@ -213,6 +225,8 @@ Command add_contact_command(CLI::App& app) {
                   "wheel) as CSV");
   sub->add_option("--profiles-csv", o->profiles_csv,
                   "write the conditioned wheel and rail curves as placed (for plot_contact.py)");
+  sub->add_option("--conicity-csv", o->conicity_csv,
+                  "write tan(gamma_e) against the amplitude (0.25 mm steps), both methods");
   sub->add_option("-o,--output", o->table,
                   "write the DYTSI-format table that `geometry: {type: table}` reads");
   sub->add_option("--set", o->overrides, "override a spec value, key=value (repeatable)");
