@@ -90,3 +90,6 @@ vdsim_test(unit/test_ride_table vdsim_io_hdf5)
 vdsim_test(unit/test_contact_profiles vdsim_contact)
 vdsim_test(models/test_profile_contact vdsim_contact)
 vdsim_test(unit/test_wheel_rail_profile_files vdsim_io_config)
+# Benchmark executable (not a test; tests/bench/README.md).
+add_executable(bench_contact_table bench/bench_contact_table.cpp)
+target_link_libraries(bench_contact_table PRIVATE vdsim_test_support vdsim_io_config)
