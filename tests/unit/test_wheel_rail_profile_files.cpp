@@ -239,4 +239,22 @@ TEST(ManchesterPair, BesideDytsi) {
   EXPECT_LT(t.u[k], 8.5e-3);
   std::printf("  flange (angle > 0.3 rad) from %.2f mm (vdsim), %.2f mm (DYTSI)\n", *onset * 1e3,
               t.u[k] * 1e3);
+  // The hypothesis of the closing note: DYTSI's pair is this one with ~3 mm more flangeway per
+  // wheel. With a flange-back distance of 1354 mm the flange onset moves by the 3 mm to within
+  // the 0.1 mm grid of DYTSI's 7.9 mm, and tanγe at 5–7 mm to DYTSI's 0.08–0.09 (printed);
+  // checked: the onset within 0.3 mm (the two profiles' flange roots need not be identical).
+  PairSettings wide = manchester();
+  wide.flange_back_distance = 1.354;
+  const WheelRailPair pw(io::read_wheel_rail_profile(kWheel, io::ProfileRole::wheel),
+                         io::read_wheel_rail_profile(kRail, io::ProfileRole::rail), wide);
+  std::vector<double> yw;
+  for (int i = -200; i <= 200; ++i) yw.push_back(i * 5e-5);
+  const auto sww = pw.sweep(yw);
+  const auto onset_wide = flange_contact_onset(sww);
+  ASSERT_TRUE(onset_wide.has_value());
+  EXPECT_NEAR(*onset_wide, t.u[k], 3e-4);
+  const auto drw = rolling_radius_difference(sww);
+  for (int a = 1; a <= 8; ++a)
+    std::printf("  flange-back 1354 mm: tanγe(%d mm) = %.4f\n", a,
+                equivalent_conicity_harmonic(yw, drw, a * 1e-3));
 }
