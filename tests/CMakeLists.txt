@@ -108,3 +108,13 @@ if(VDSIM_BUILD_PYTHON)
   set_tests_properties(python.example_damper_sweep python.example_fit_damping PROPERTIES
     LABELS python ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+# Contact geometry from wheel/rail profiles (models/contact, io/wheel_rail_profile_files).
+vdsim_test(unit/test_contact_profiles vdsim_contact)
+vdsim_test(models/test_profile_contact vdsim_contact)
+vdsim_test(unit/test_wheel_rail_profile_files vdsim_io_config)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/regression/contact_cli_tests.cmake)
+  include(regression/contact_cli_tests.cmake)
+endif()
+# Benchmark executable (not a test; tests/bench/README.md).
+add_executable(bench_contact_table bench/bench_contact_table.cpp)
+target_link_libraries(bench_contact_table PRIVATE vdsim_test_support vdsim_io_config)
