@@ -3,8 +3,8 @@
 # below the rail top, flange-back distance 1360 mm, r0 = 460 mm.
 #   vdsim contact configs/contact/manchester_s1002_uic60.yaml -o s1002_uic60.dat
 description: S1002 on UIC60 (inclination in the rail file), Manchester contact benchmark
-wheel: ../../../shared/refdata/profiles/mbench_S1002_v3.prw
-rail: ../../../shared/refdata/profiles/mbench_UIC60_v3.prr
+wheel: profiles/mbench_S1002_v3.prw
+rail: profiles/mbench_UIC60_v3.prr
 inclination: none              # built into the rail profile
 gauge: "1435 mm"
 gauge_depth: "14 mm"

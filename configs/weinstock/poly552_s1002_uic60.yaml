@@ -40,8 +40,8 @@ model:
     axle_load: "41.5 kN"                       # (M/2 + MS) g: the static load of one axle
     geometry:
       type: profiles                           # computed once at load (README: contact from profiles)
-      wheel: ../../../shared/refdata/profiles/mbench_S1002_v3.prw
-      rail: ../../../shared/refdata/profiles/mbench_UIC60_v3.prr
+      wheel: ../contact/profiles/mbench_S1002_v3.prw
+      rail: ../contact/profiles/mbench_UIC60_v3.prr
       inclination: none                        # 1:40 built into the rail file
       gauge: "1435 mm"
       gauge_depth: "14 mm"

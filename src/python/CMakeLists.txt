@@ -9,12 +9,24 @@ pybind11_add_module(vdsim_python MODULE NO_EXTRAS vdsim_module.cpp memory_record
                     callback_profile.cpp)
 target_link_libraries(vdsim_python PRIVATE vdsim_io_config vdsim_io_hdf5 vdsim_analysis
                                            vdsim_studies)
-# A shared module needs position-independent objects: the libraries it links are built so (for
-# the CLI too: the same archives; results and run time are unchanged, -fPIC only keeps calls
-# between them interposable). Only libraries: the test and CLI objects keep their flags.
-set_target_properties(vdsim_core vdsim_elements vdsim_rail vdsim_road vdsim_excitation
-                      vdsim_integrators vdsim_sim vdsim_analysis vdsim_studies vdsim_io_hdf5
-                      vdsim_io_config PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# A shared module needs position-independent objects: every vdsim library it links, directly or
+# through another, is built so (for the CLI too: the same archives; results and run time are
+# unchanged, -fPIC only keeps calls between them interposable). The closure is walked rather
+# than listed, so a new library cannot be forgotten. Only libraries: the test and CLI objects
+# keep their flags.
+function(vdsim_position_independent target)
+  get_target_property(libs ${target} LINK_LIBRARIES)
+  foreach(lib IN LISTS libs)
+    if(TARGET ${lib} AND lib MATCHES "^vdsim_")
+      get_target_property(pic ${lib} POSITION_INDEPENDENT_CODE)
+      if(NOT pic)
+        set_target_properties(${lib} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+        vdsim_position_independent(${lib})
+      endif()
+    endif()
+  endforeach()
+endfunction()
+vdsim_position_independent(vdsim_python)
 set(vdsim_python_dir ${PROJECT_BINARY_DIR}/python/vdsim)
 set_target_properties(vdsim_python PROPERTIES OUTPUT_NAME _vdsim
                                               LIBRARY_OUTPUT_DIRECTORY ${vdsim_python_dir})
