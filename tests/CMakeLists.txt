@@ -85,3 +85,6 @@ vdsim_test(unit/test_ride_filters vdsim_analysis)
 vdsim_test(unit/test_ride_indices vdsim_analysis)
 vdsim_test(unit/test_ride_config vdsim_io_config)
 vdsim_test(unit/test_ride_table vdsim_io_hdf5)
+
+# Speed (issue 15): exact stepping of linear models
+vdsim_test(unit/test_exact_linear vdsim_io_config vdsim_sim)

@@ -60,6 +60,31 @@ void Excitation::Bound::evaluate(double t, VecRef u) const {
   }
 }
 
+void Excitation::Bound::evaluate_with_rates(double t, VecRef u, VecRef udot) const {
+  const double s_ref = start_ + speed_ * t;
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    const Slot& slot = slots_[i];
+    const auto j = static_cast<Eigen::Index>(i);
+    if (!slot.profile) {
+      u[j] = udot[j] = 0.0;
+      continue;
+    }
+    // d/dt z(s_ref − offset) = V z'(s): the rate of an order-k channel is order k + 1.
+    const ProfileSample z = slot.profile->at(s_ref - slot.offset);
+    if (slot.order == 0) {
+      u[j] = z.value;
+      udot[j] = speed_ * z.slope;
+    } else if (slot.order == 1) {
+      u[j] = speed_ * z.slope;
+      udot[j] = speed_ * speed_ * z.curvature;
+    } else {
+      throw Error("input channel " + std::to_string(i) +
+                  " is a second time derivative of its profile: its rate would need the "
+                  "third derivative, which profiles do not give");
+    }
+  }
+}
+
 void Excitation::check_coverage(const InputLayout& inputs, double t0, double t1) const {
   for (const auto& c : inputs.channels()) {
     const Profile* p = find(c.source);

@@ -40,6 +40,10 @@ class Excitation {
   class Bound {
    public:
     void evaluate(double t, VecRef u) const;  // u sized like the layout
+    // u and its time derivative du/dt (for exact_linear's input hold). Throws vdsim::Error for
+    // a channel of order 2, whose rate would need the profile's third derivative.
+    void evaluate_with_rates(double t, VecRef u, VecRef udot) const;
+
    private:
     friend class Excitation;
     struct Slot {

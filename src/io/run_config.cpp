@@ -9,6 +9,7 @@
 #include "io/model_factory.hpp"
 #include "io/profile_reader.hpp"
 #include "io/profile_spec.hpp"
+#include "sim/linear_form.hpp"
 
 namespace vdsim::io {
 
@@ -162,9 +163,19 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
 
   // Integrator.
   if (auto in = top.child("integrator", false)) {
-    const std::string method = in->string("method", false, {"bdf", "adams", "rk4"}).value_or("bdf");
-    s.method =
-        method == "rk4" ? SimulationSettings::Method::rk4 : SimulationSettings::Method::cvode;
+    const std::string method =
+        in->string("method", false, {"bdf", "adams", "rk4", "exact_linear"}).value_or("bdf");
+    s.method = method == "rk4"            ? SimulationSettings::Method::rk4
+               : method == "exact_linear" ? SimulationSettings::Method::exact_linear
+                                          : SimulationSettings::Method::cvode;
+    if (method == "exact_linear" && model) {
+      try {
+        (void)affine_form(*model);
+      } catch (const Error& e) {
+        in->error_at("method", std::string("exact_linear needs a linear time-invariant model: ") +
+                                   e.what() + "; use bdf or adams");
+      }
+    }
     s.cvode.method = method == "adams" ? CvodeOptions::Method::adams : CvodeOptions::Method::bdf;
     s.cvode.rtol = in->number("rtol", false).value_or(1e-6);
     if (!(s.cvode.rtol > 0.0 && s.cvode.rtol < 1.0))
@@ -283,6 +294,8 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   std::ostringstream integ;
   if (s.method == SimulationSettings::Method::rk4) {
     integ << "rk4 step " << s.rk4_step << " s";
+  } else if (s.method == SimulationSettings::Method::exact_linear) {
+    integ << "exact_linear rtol " << s.cvode.rtol;
   } else {
     integ << (s.cvode.method == CvodeOptions::Method::bdf ? "bdf" : "adams") << " rtol "
           << s.cvode.rtol << " atol_factor " << s.cvode.atol_factor << " jacobian "

@@ -5,7 +5,9 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "integrators/exact_linear_integrator.hpp"
 #include "integrators/rk4_integrator.hpp"
+#include "sim/linear_form.hpp"
 
 namespace vdsim {
 
@@ -45,7 +47,7 @@ void check_settings(const SimulationSettings& s) {
     os << "the output interval must be > 0 s, got " << s.output_interval << ". ";
   if (s.method == SimulationSettings::Method::rk4 && !(s.rk4_step > 0.0))
     os << "the RK4 step must be > 0 s, got " << s.rk4_step << ". ";
-  if (s.method == SimulationSettings::Method::cvode) {
+  if (s.method != SimulationSettings::Method::rk4) {
     if (!(s.cvode.rtol > 0.0) || !(s.cvode.rtol < 1.0))
       os << "rtol must be in (0, 1), got " << s.cvode.rtol << ". ";
     if (s.cvode.max_steps <= 0) os << "max_steps must be > 0. ";
@@ -67,9 +69,24 @@ RunSummary simulate(const Model& model, const Excitation& excitation, ConstVecRe
   const auto wall0 = std::chrono::steady_clock::now();
   ModelSystem system(model, excitation);
   std::unique_ptr<Integrator> integrator;
-  if (settings.method == SimulationSettings::Method::rk4)
+  if (settings.method == SimulationSettings::Method::rk4) {
     integrator = std::make_unique<Rk4Integrator>(system, settings.rk4_step);
-  else {
+  } else if (settings.method == SimulationSettings::Method::exact_linear) {
+    AffineForm form = affine_form(model);  // throws, saying why, for a model that is not LTI
+    ExactLinearOptions options;
+    options.rtol = settings.cvode.rtol;  // the local error test of CVODE's tolerances
+    const double factor =
+        settings.cvode.atol_factor > 0.0 ? settings.cvode.atol_factor : settings.cvode.rtol;
+    options.atol.resize(model.num_states());
+    for (int i = 0; i < model.num_states(); ++i)
+      options.atol[i] = factor * model.state_layout()[i].scale;
+    integrator = std::make_unique<ExactLinearIntegrator>(
+        std::move(form.A), std::move(form.B), std::move(form.c),
+        [bound = excitation.bind(model.input_layout())](double t, VecRef u, VecRef udot) {
+          bound.evaluate_with_rates(t, u, udot);
+        },
+        options);
+  } else {
     CvodeOptions options = settings.cvode;
     options.stop_time = std::min(options.stop_time, settings.t_end);  // profiles may end there
     integrator = std::make_unique<CvodeIntegrator>(system, options);

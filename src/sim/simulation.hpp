@@ -46,7 +46,9 @@ class ModelSystem final : public OdeSystem {
 };
 
 struct SimulationSettings {
-  enum class Method { cvode, rk4 };
+  // exact_linear: a linear time-invariant model stepped exactly over its input held as a cubic
+  // (integrators/exact_linear_integrator.hpp), to cvode.rtol; other models are refused.
+  enum class Method { cvode, rk4, exact_linear };
   double t_start = 0.0;           // s
   double t_end = 1.0;             // s
   double output_interval = 0.01;  // s

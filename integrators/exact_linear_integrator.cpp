@@ -1,0 +1,215 @@
+#include "integrators/exact_linear_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
+
+#include "core/errors.hpp"
+
+namespace vdsim {
+
+namespace {
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+}  // namespace
+
+ExactLinearIntegrator::ExactLinearIntegrator(Matrix A, Matrix B, Vector c, InputFunction inputs,
+                                             ExactLinearOptions options)
+    : inputs_(std::move(inputs)), options_(options) {
+  n_ = static_cast<int>(A.rows());
+  if (n_ <= 0 || A.cols() != n_)
+    throw Error("exact-linear: the state matrix must be square and non-empty, got " +
+                std::to_string(A.rows()) + " x " + std::to_string(A.cols()));
+  if (B.rows() != n_ || c.size() != n_)
+    throw Error("exact-linear: B and c must have " + std::to_string(n_) + " rows");
+  if (!A.allFinite() || !B.allFinite() || !c.allFinite())
+    throw Error("exact-linear: the system matrices have entries that are not finite");
+  if (!(options_.rtol > 0.0 && options_.rtol < 1.0))
+    throw Error("exact-linear: rtol must be in (0, 1), got " + num(options_.rtol));
+  if (options_.max_level < 0 || options_.max_level > 24)
+    throw Error("exact-linear: max_level must be in [0, 24]");
+  const int m_in = static_cast<int>(B.cols());
+  m_ = m_in + 1;  // the constant term c is the last input column, held at 1
+  A_ = std::move(A);
+  B_.resize(n_, m_);
+  B_.leftCols(m_in) = B;
+  B_.col(m_in) = c;
+  z_.resize(n_ + 4 * m_);
+  xn_.resize(n_);
+  absB_ = B_.cwiseAbs();
+  if (options_.atol.size() == 0) {
+    atol_ = Vector::Constant(n_, options_.rtol);
+  } else if (options_.atol.size() != n_ || !(options_.atol.array() > 0.0).all()) {
+    throw Error("exact-linear: atol must have one positive entry per state");
+  } else {
+    atol_ = options_.atol;
+  }
+  e_.resize(m_);
+}
+
+const ExactLinearIntegrator::Level& ExactLinearIntegrator::level(double span, int k) {
+  // One set of levels per distinct span; spans that differ by round-off (t_start + k·dt minus
+  // its predecessor) share it: a relative difference of 1e-12 in h moves the state by
+  // ~1e-12·|x'|·h, far below any tolerance in use.
+  auto it = levels_.lower_bound(span * (1.0 - 1e-12));
+  if (it == levels_.end() || it->first > span * (1.0 + 1e-12))
+    it = levels_.emplace(span, std::vector<Level>{}).first;
+  std::vector<Level>& list = it->second;
+  if (static_cast<int>(list.size()) <= k) list.resize(static_cast<std::size_t>(k) + 1);
+  Level& L = list[static_cast<std::size_t>(k)];
+  if (L.W.size() != 0) return L;
+
+  const double h = it->first / std::ldexp(1.0, k);
+  const int n = n_, m = m_, N = n_ + 4 * m_;
+  Matrix M = Matrix::Zero(N, N);
+  M.topLeftCorner(n, n) = A_;
+  M.block(0, n, n, m) = B_;
+  for (int j = 0; j < 3; ++j)  // w_j' = w_{j+1}
+    M.block(n + j * m, n + (j + 1) * m, m, m).setIdentity();
+  const Matrix E = (M * h).exp();
+  const Matrix G0 = E.block(0, n, n, m), G1 = E.block(0, n + m, n, m),
+               G2 = E.block(0, n + 2 * m, n, m), G3 = E.block(0, n + 3 * m, n, m);
+  // Hermite: w2 = 6(u1 − u0)/h² − (4u̇0 + 2u̇1)/h, w3 = 12(u0 − u1)/h³ + 6(u̇0 + u̇1)/h².
+  const double h2 = h * h, h3 = h2 * h;
+  L.W.resize(n, N);
+  L.W.leftCols(n) = E.topLeftCorner(n, n);                             // Φ
+  L.W.block(0, n, n, m) = G0 - (6.0 / h2) * G2 + (12.0 / h3) * G3;     // u0
+  L.W.block(0, n + m, n, m) = G1 - (4.0 / h) * G2 + (6.0 / h2) * G3;   // u̇0
+  L.W.block(0, n + 2 * m, n, m) = (6.0 / h2) * G2 - (12.0 / h3) * G3;  // u1
+  L.W.block(0, n + 3 * m, n, m) = (-2.0 / h) * G2 + (6.0 / h2) * G3;   // u̇1
+  if (!L.W.allFinite())
+    throw Error("exact-linear: the matrix exponential over h = " + num(h) +
+                " s is not finite (the system grows too fast for this step)");
+  return L;
+}
+
+void ExactLinearIntegrator::initialize(double t0, ConstVecRef x0) {
+  if (x0.size() != n_)
+    throw Error("exact-linear: the initial state has " + std::to_string(x0.size()) +
+                " entries, the system " + std::to_string(n_));
+  if (!std::isfinite(t0) || !x0.allFinite())
+    throw Error("exact-linear: the initial time and state must be finite");
+  t_ = t0;
+  x_ = x0;
+  u_t_.resize(m_);
+  ud_t_.resize(m_);
+  inputs_(t0, u_t_.head(m_ - 1), ud_t_.head(m_ - 1));
+  u_t_[m_ - 1] = 1.0;
+  ud_t_[m_ - 1] = 0.0;
+  stats_ = SolverStatistics{};
+  stats_.last_order = 3;  // the cubic hold
+  last_level_ = 0;
+  initialized_ = true;
+}
+
+double ExactLinearIntegrator::hold_error(int steps, double h) {
+  // H(h/2) = (u0 + u1)/2 + h (u̇0 − u̇1)/8, for all steps and channels at once.
+  const auto u0 = nu_.leftCols(steps), u1 = nu_.middleCols(1, steps);
+  const auto d0 = nud_.leftCols(steps), d1 = nud_.middleCols(1, steps);
+  e_ = (mu_.leftCols(steps) - 0.5 * (u0 + u1) - (0.125 * h) * (d0 - d1))
+           .cwiseAbs()
+           .rowwise()
+           .maxCoeff();
+  e_[m_ - 1] = 0.0;  // the constant is held exactly
+  const Vector dx = (8.0 / 15.0) * h * (absB_ * e_);
+  double worst = 0.0;
+  for (int i = 0; i < n_; ++i)
+    worst = std::max(worst, dx[i] / (options_.rtol * std::abs(x_[i]) + atol_[i]));
+  return worst;
+}
+
+void ExactLinearIntegrator::eval(double t, int col, Matrix& u, Matrix& ud) {
+  inputs_(t, u.col(col).head(m_ - 1), ud.col(col).head(m_ - 1));
+  u(m_ - 1, col) = 1.0;
+  ud(m_ - 1, col) = 0.0;
+}
+
+AdvanceResult ExactLinearIntegrator::advance(double t_out, VecRef x) {
+  if (!initialized_) throw Error("exact-linear: advance() called before initialize()");
+  if (x.size() != n_) throw Error("exact-linear: advance(): the state vector has the wrong size");
+  if (!(t_out >= t_))
+    throw Error("exact-linear cannot advance backwards: requested t = " + num(t_out) +
+                " s, the integrator is at t = " + num(t_) + " s");
+  AdvanceResult result;
+  const double span = t_out - t_;
+  if (span <= 4.0 * 2.2e-16 * std::max({std::abs(t_), std::abs(t_out), 1e-300})) {
+    x = x_;
+    t_ = t_out;
+    result.t = t_out;
+    return result;
+  }
+
+  // Nodes (values and rates) and midpoints (values, and rates for a refinement) at the level
+  // tried first, one column each.
+  int k = last_level_;
+  int steps = 1 << k;
+  double h = span / steps;
+  auto size = [&](int cols) {
+    if (nu_.cols() < cols + 1) {
+      nu_.resize(m_, cols + 1);
+      nud_.resize(m_, cols + 1);
+      mu_.resize(m_, cols);
+      mud_.resize(m_, cols);
+    }
+  };
+  size(steps);
+  nu_.col(0) = u_t_;
+  nud_.col(0) = ud_t_;
+  for (int i = 1; i <= steps; ++i) eval(i == steps ? t_out : t_ + i * h, i, nu_, nud_);
+  for (int i = 0; i < steps; ++i) eval(t_ + (i + 0.5) * h, i, mu_, mud_);
+
+  double err = 0.0;
+  for (;;) {
+    err = hold_error(steps, h);
+    if (!(err > 1.0) || k >= options_.max_level) break;
+    // Refine: the midpoints become nodes; new midpoints halfway between.
+    Matrix nu(m_, 2 * steps + 1), nud(m_, 2 * steps + 1);
+    for (int i = 0; i < steps; ++i) {
+      nu.col(2 * i) = nu_.col(i);
+      nud.col(2 * i) = nud_.col(i);
+      nu.col(2 * i + 1) = mu_.col(i);
+      nud.col(2 * i + 1) = mud_.col(i);
+    }
+    nu.col(2 * steps) = nu_.col(steps);
+    nud.col(2 * steps) = nud_.col(steps);
+    ++k;
+    steps *= 2;
+    h = span / steps;
+    nu_ = std::move(nu);
+    nud_ = std::move(nud);
+    mu_.resize(m_, steps);
+    mud_.resize(m_, steps);
+    for (int i = 0; i < steps; ++i) eval(t_ + (i + 0.5) * h, i, mu_, mud_);
+  }
+
+  const Matrix& W = level(span, k).W;
+  const int n = n_, m = m_;
+  z_.head(n) = x_;
+  for (int i = 0; i < steps; ++i) {
+    z_.segment(n, m) = nu_.col(i);
+    z_.segment(n + m, m) = nud_.col(i);
+    z_.segment(n + 2 * m, m) = nu_.col(i + 1);
+    z_.segment(n + 3 * m, m) = nud_.col(i + 1);
+    xn_.noalias() = W * z_;
+    z_.head(n) = xn_;
+  }
+  x_ = z_.head(n);
+  u_t_ = nu_.col(steps);
+  ud_t_ = nud_.col(steps);
+  stats_.steps += steps;
+  stats_.last_step = h;
+  last_level_ = (err < 1.0 / 32.0 && k > 0) ? k - 1 : k;
+  t_ = t_out;
+  x = x_;
+  result.t = t_out;
+  return result;
+}
+
+}  // namespace vdsim

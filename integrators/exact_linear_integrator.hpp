@@ -1,0 +1,87 @@
+// Exact stepping of a linear time-invariant system  x' = A x + B u(t) + c  over a sampled input.
+//
+// Over a step [t, t + h] the input is held as the cubic Hermite polynomial of its values and
+// time derivatives at the two ends (a third-order hold: exact for an input that is a cubic on
+// the step, e.g. the spline of a sampled track between its knots). For that input the solution
+// is exact (to round-off, whatever the stiffness):
+//   x(t + h) = Φ x(t) + Σ_j G_j w_j,   u(t + τ) = w0 + w1 τ + w2 τ²/2 + w3 τ³/6,
+// with Φ = e^{Ah} and G_j = ∫_0^h e^{A(h−s)} B s^j/j! ds read off one matrix exponential of the
+// augmented system (Van Loan 1978; the IRI's exact filter, analysis/iri.cpp, is the zero-order
+// case):  d/dt [x; w0; w1; w2; w3] = [[A, B, 0, 0, 0], [0, 0, I, 0, 0], [0, 0, 0, I, 0],
+// [0, 0, 0, 0, I], 0] [x; w0; w1; w2; w3].  Eigen's MatrixFunctions computes e^{Mh} (Padé
+// with scaling and squaring). The Hermite coefficients w2, w3 are linear in (u0, u̇0, u1, u̇1),
+// so a step is one product x ← [Φ P0 P1 Q0 Q1] [x; u0; u̇0; u1; u̇1].
+//
+// Step size. Each advance(t_out) covers its span T = t_out − t with 2^k equal steps. The level
+// k is chosen per span by a local error test like CVODE's: the hold's error at each step's
+// midpoint, e_c = |u_c(mid) − H_c(mid)| (the Hermite error is largest near the midpoint), moves
+// the state over the step by about δx ≈ (8/15) h |B| e (the error's profile τ²(h − τ)², whose
+// mean is 8/15 of its midpoint value), which must stay within rtol·|x_i| + atol_i for every
+// state i (max norm, the span's largest e_c). The last level that passed is tried first; when
+// the test passes with 32-fold margin the next span tries one level coarser. The matrices of
+// each level are computed once per distinct span (a few distinct spans occur: the output
+// interval and the last, shorter one).
+//
+// No events: a system with switching surfaces is not linear, and is refused by the caller.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "integrators/integrator.hpp"
+
+namespace vdsim {
+
+struct ExactLinearOptions {
+  double rtol = 1e-6;  // relative local error of a step (see above)
+  Vector atol;         // absolute local error per state; empty: rtol for every state
+  int max_level = 16;  // at most 2^16 steps per output interval
+};
+
+class ExactLinearIntegrator final : public Integrator {
+ public:
+  // inputs(t, u, udot): the input u(t) and its time derivative (both sized like B's columns).
+  using InputFunction = std::function<void(double t, VecRef u, VecRef udot)>;
+
+  // Throws vdsim::Error when the sizes disagree or an entry is not finite.
+  ExactLinearIntegrator(Matrix A, Matrix B, Vector c, InputFunction inputs,
+                        ExactLinearOptions options = {});
+
+  void initialize(double t0, ConstVecRef x0) override;
+  AdvanceResult advance(double t_out, VecRef x) override;
+  SolverStatistics statistics() const override { return stats_; }
+  std::string name() const override { return "exact-linear"; }
+
+ private:
+  struct Level {
+    Matrix W;  // n × (n + 4m): [Φ P0 P1 Q0 Q1]
+  };
+  const Level& level(double span, int k);
+  // The local error test of `steps` steps of length h (nodes in nu_/nud_, midpoint values in
+  // mu_): the estimated state error over the allowance, max over the states.
+  double hold_error(int steps, double h);
+  void eval(double t, int col, Matrix& u, Matrix& ud);  // inputs at t into column col
+
+  Matrix A_, B_;  // B_ has the constant term c as its last column (input 1, rate 0)
+  InputFunction inputs_;
+  ExactLinearOptions options_;
+  int n_ = 0, m_ = 0;                            // states; inputs including the constant
+  std::map<double, std::vector<Level>> levels_;  // per span, per level
+  double t_ = 0.0;
+  Vector x_;
+  Vector u_t_, ud_t_;  // input and rate at t_
+  // Node values and rates, midpoint values and rates of the span being stepped, a column each.
+  Matrix nu_, nud_, mu_, mud_;
+  Vector xn_;
+  Matrix absB_;  // |B|, for the error estimate
+  Vector atol_;
+  Vector e_;  // scratch: largest hold error per input channel
+  Vector z_;  // [x; u0; u̇0; u1; u̇1]
+  int last_level_ = 0;
+  bool initialized_ = false;
+  SolverStatistics stats_;
+};
+
+}  // namespace vdsim

@@ -1,0 +1,185 @@
+// exact_linear stepping: the integrator against closed forms, and every shipped linear
+// time-invariant config against CVODE at rtol 1e-10; configs that are not LTI are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/errors.hpp"
+#include "integrators/exact_linear_integrator.hpp"
+#include "io/run_config.hpp"
+#include "sim/linear_form.hpp"
+#include "sim/simulation.hpp"
+#include "support/compare.hpp"
+#include "support/run_to_memory.hpp"
+
+namespace vdsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// x' = −a x + u with u = t³ and x(0) = 0 has the closed form
+//   x(t) = t³/a − 3t²/a² + 6t/a³ − 6/a⁴ + (6/a⁴) e^{−at}.
+// A cubic is held exactly, so the steps are exact to round-off: the tolerance 1e-12 relative
+// is ~10⁴ ulps, room for the cancellation in the Hermite weights (a digit) and the sum of
+// the closed form's terms, which for a = 1e4 are 1e8 times the result.
+TEST(ExactLinear, CubicInputIsExactAtAnyStiffness) {
+  for (const double a : {2.0, 1e4}) {
+    Matrix A(1, 1), B(1, 1);
+    A << -a;
+    B << 1.0;
+    ExactLinearIntegrator integ(A, B, Vector::Zero(1), [](double t, VecRef u, VecRef ud) {
+      u[0] = t * t * t;
+      ud[0] = 3 * t * t;
+    });
+    integ.initialize(0.0, Vector::Zero(1));
+    Vector x(1);
+    for (int k = 1; k <= 20; ++k) {
+      const double t = 0.1 * k;
+      integ.advance(t, x);
+      const double a2 = a * a, a3 = a2 * a, a4 = a3 * a;
+      const double ref =
+          t * t * t / a - 3 * t * t / a2 + 6 * t / a3 - 6 / a4 + 6 / a4 * std::exp(-a * t);
+      EXPECT_TRUE(test::close(x[0], ref, 1e-12, 1e-15 * std::abs(t * t * t / a)))
+          << "a = " << a << ", t = " << t;
+    }
+    // A cubic passes the hold test at the coarsest level: one step per output interval.
+    EXPECT_EQ(integ.statistics().steps, 20);
+  }
+}
+
+// An undamped oscillator x'' + ω0² x = ω0² u driven by u = sin ωt from rest, with the constant
+// term c = [0, g] as well: closed form (ω ≠ ω0)
+//   x = g/ω0² (1 − cos ω0 t) + ω0²/(ω0² − ω²) (sin ωt − (ω/ω0) sin ω0 t).
+// A sine is not a cubic: the steps are chosen so that the hold's estimated local error stays
+// within rtol·|x| + atol per step. Undamped, the local errors add up: the global error is at
+// most their sum, steps × (rtol·|x| + atol) ≤ steps · rtol · size · (1 + 0.05/0.7) with the
+// response's size ≈ 0.77 m and atol = 0.05 rtol.
+TEST(ExactLinear, SineInputFollowsTheHoldTolerance) {
+  const double w0 = 2 * M_PI * 1.3, w = 2 * M_PI * 3.0, g = 0.4;
+  Matrix A(2, 2), B(2, 1);
+  A << 0, 1, -w0 * w0, 0;
+  B << 0, w0 * w0;
+  Vector c(2);
+  c << 0, g;
+  for (const double rtol : {1e-6, 1e-10}) {
+    ExactLinearOptions o;
+    o.rtol = rtol;
+    o.atol = Vector::Constant(2, rtol * 0.05);  // ~ rtol of the response's size (below)
+    ExactLinearIntegrator integ(
+        A, B, c,
+        [&](double t, VecRef u, VecRef ud) {
+          u[0] = std::sin(w * t);
+          ud[0] = w * std::cos(w * t);
+        },
+        o);
+    integ.initialize(0.0, Vector::Zero(2));
+    Vector x(2);
+    double worst = 0.0;
+    const double size = g / (w0 * w0) * 2 + w0 * w0 / std::abs(w0 * w0 - w * w) * (1 + w / w0);
+    for (int k = 1; k <= 1000; ++k) {
+      const double t = 0.01 * k;
+      integ.advance(t, x);
+      const double ref =
+          g / (w0 * w0) * (1 - std::cos(w0 * t)) +
+          w0 * w0 / (w0 * w0 - w * w) * (std::sin(w * t) - w / w0 * std::sin(w0 * t));
+      worst = std::max(worst, std::abs(x[0] - ref) / size);
+    }
+    const double steps = static_cast<double>(integ.statistics().steps);
+    EXPECT_LT(worst, steps * rtol * (1.0 + 0.05 / 0.7)) << "rtol " << rtol;
+    // ... and not by luck of a needlessly fine hold: the global error is at least a tenth of
+    // one step's allowance (measured: 4 rtol at 1e-6, 77 rtol at 1e-10).
+    EXPECT_GT(worst, 0.1 * rtol) << "rtol " << rtol;
+  }
+}
+
+TEST(ExactLinear, RejectsBadSystems) {
+  const auto none = [](double, VecRef, VecRef) {};
+  EXPECT_THROW(ExactLinearIntegrator(Matrix::Zero(2, 3), Matrix::Zero(2, 1), Vector::Zero(2), none),
+               Error);
+  Matrix A = Matrix::Zero(2, 2);
+  A(0, 0) = NAN;
+  EXPECT_THROW(ExactLinearIntegrator(A, Matrix::Zero(2, 1), Vector::Zero(2), none), Error);
+}
+
+// Every shipped config: a linear time-invariant model gives the same run with exact_linear as
+// with CVODE, both at rtol 1e-10 (atol 1e-12 × scale, so that small states are resolved too); the
+// others are refused with a config error at integrator.method.
+//
+// Tolerance: CVODE's global error at rtol 1e-10 stays within ~100·rtol of each state's peak
+// over these short runs (BDF's local error is controlled to rtol per step; the global error
+// grows with the number of steps over a few periods, measured below 1e-8 relative in all
+// configs); exact_linear is exact but for its input hold, whose local error is controlled to the
+// same tolerances, so its global error is of the same kind and size. Hence
+// |Δx_i| ≤ 1e-7 · max_t |x_i| + 1e-10 · scale_i, the atol term for states that stay ~0.
+// Short runs; ride indices (which need longer runs) are dropped.
+const char* const kShort = "simulation.duration=1.5 s";
+const char* const kNoRide = "ride_indices=[]";
+
+TEST(ExactLinear, EveryLinearShippedConfigMatchesCvode) {
+  int linear = 0, refused = 0;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(std::string(VDSIM_SOURCE_DIR) + "/configs")) {
+    if (entry.path().extension() != ".yaml" || entry.path().parent_path().filename() == "sweeps")
+      continue;
+    const std::string path = entry.path().string();
+    io::RunConfig base;
+    try {
+      base = io::load_run_config(path, {kShort, kNoRide});
+    } catch (const Error& e) {
+      // configs without a time run (frequency-domain programs) have no duration to set
+      continue;
+    }
+    bool lti = true;
+    try {
+      (void)affine_form(*base.model);
+    } catch (const Error&) {
+      lti = false;
+    }
+    if (!lti) {
+      EXPECT_THROW(io::load_run_config(path, {kShort, kNoRide, "integrator.method=exact_linear"}),
+                   Error)
+          << path;
+      ++refused;
+      continue;
+    }
+    ++linear;
+    const io::RunConfig ex =
+        io::load_run_config(path, {kShort, kNoRide, "integrator.method=exact_linear",
+                                   "integrator.rtol=1e-10", "integrator.atol_factor=1e-12"});
+    const io::RunConfig cv =
+        io::load_run_config(path, {kShort, kNoRide, "integrator.method=bdf",
+                                   "integrator.rtol=1e-10", "integrator.atol_factor=1e-12"});
+    test::MemoryRecorder re, rc;
+    simulate(*ex.model, *ex.excitation, ex.initial_state, ex.settings, re, {});
+    simulate(*cv.model, *cv.excitation, cv.initial_state, cv.settings, rc, {});
+    ASSERT_EQ(re.summary.status, RunStatus::completed) << path << ": " << re.summary.stop_reason;
+    ASSERT_EQ(rc.summary.status, RunStatus::completed) << path << ": " << rc.summary.stop_reason;
+    ASSERT_EQ(re.t.size(), rc.t.size()) << path;
+    const int n = ex.model->num_states();
+    for (int i = 0; i < n; ++i) {
+      double peak = 0.0;
+      for (const auto& x : rc.x) peak = std::max(peak, std::abs(x[i]));
+      const double tol = 1e-7 * peak + 1e-10 * ex.model->state_layout()[i].scale;
+      for (std::size_t k = 0; k < re.t.size(); ++k)
+        ASSERT_LE(std::abs(re.x[k][i] - rc.x[k][i]), tol)
+            << path << ": state " << ex.model->state_layout()[i].name << " at t = " << re.t[k];
+    }
+    // Outputs are computed from the state by the same model call, so they follow: checked
+    // relative to each output's peak (plus a floor for outputs that are identically ~0).
+    for (int j = 0; j < ex.model->num_outputs(); ++j) {
+      double peak = 0.0;
+      for (const auto& y : rc.y) peak = std::max(peak, std::abs(y[j]));
+      for (std::size_t k = 0; k < re.t.size(); ++k)
+        ASSERT_LE(std::abs(re.y[k][j] - rc.y[k][j]), 1e-6 * peak + 1e-300)
+            << path << ": output " << ex.model->output_layout()[j].name << " at t = " << re.t[k];
+    }
+  }
+  EXPECT_GE(linear, 14);  // the linear vehicles, the truck and the cars
+  EXPECT_GE(refused, 6);  // the nonlinear rail vehicles, the half car, the nonlinear truck
+}
+
+}  // namespace
+}  // namespace vdsim
