@@ -45,7 +45,7 @@ int run(const RunOptions& o) {
     if (!dir.empty()) std::filesystem::create_directories(dir);
   }
 
-  Hdf5Recorder h5(out, {.overwrite = o.force});
+  Hdf5Recorder h5(out, {.overwrite = o.force, .deflate = rc.output.deflate});
   std::unique_ptr<CsvRecorder> csv_rec;
   RecorderFanout recorders;
   recorders.add(h5);

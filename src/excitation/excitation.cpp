@@ -40,8 +40,28 @@ Excitation::Bound Excitation::bind(const InputLayout& inputs) const {
   Bound b;
   b.speed_ = speed_;
   b.start_ = start_;
-  for (const auto& c : inputs.channels()) b.slots_.push_back({find(c.source), c.order, c.offset});
+  for (const auto& c : inputs.channels()) {
+    Bound::Slot slot{find(c.source), c.order, c.offset, -1};
+    // A value channel and its rate read the profile at one point: look it up once.
+    for (std::size_t j = 0; j < b.slots_.size() && slot.profile; ++j)
+      if (b.slots_[j].profile == slot.profile && b.slots_[j].offset == slot.offset &&
+          b.slots_[j].same_as < 0) {
+        slot.same_as = static_cast<int>(j);
+        break;
+      }
+    b.slots_.push_back(slot);
+  }
+  b.samples_.resize(b.slots_.size());
   return b;
+}
+
+ProfileSample Excitation::Bound::sample(std::size_t i, double s_ref) const {
+  const Slot& slot = slots_[i];
+  // Slots are evaluated in order, so an earlier slot's sample is from this same call.
+  const ProfileSample z = slot.same_as >= 0 ? samples_[static_cast<std::size_t>(slot.same_as)]
+                                            : slot.profile->at(s_ref - slot.offset);
+  samples_[i] = z;
+  return z;
 }
 
 void Excitation::Bound::evaluate(double t, VecRef u) const {
@@ -52,7 +72,7 @@ void Excitation::Bound::evaluate(double t, VecRef u) const {
       u[static_cast<Eigen::Index>(i)] = 0.0;
       continue;
     }
-    const ProfileSample z = slot.profile->at(s_ref - slot.offset);
+    const ProfileSample z = sample(i, s_ref);
     double v = z.value;
     if (slot.order == 1) v = speed_ * z.slope;
     if (slot.order == 2) v = speed_ * speed_ * z.curvature;
@@ -70,7 +90,7 @@ void Excitation::Bound::evaluate_with_rates(double t, VecRef u, VecRef udot) con
       continue;
     }
     // d/dt z(s_ref − offset) = V z'(s): the rate of an order-k channel is order k + 1.
-    const ProfileSample z = slot.profile->at(s_ref - slot.offset);
+    const ProfileSample z = sample(i, s_ref);
     if (slot.order == 0) {
       u[j] = z.value;
       udot[j] = speed_ * z.slope;

@@ -50,8 +50,11 @@ class Excitation {
       const Profile* profile = nullptr;  // null: channel not set, value 0
       int order = 0;
       double offset = 0.0;
+      int same_as = -1;  // an earlier slot with the same profile and offset (its lookup reused)
     };
+    ProfileSample sample(std::size_t i, double s_ref) const;
     std::vector<Slot> slots_;
+    mutable std::vector<ProfileSample> samples_;  // this call's lookups (a Bound is per thread)
     double speed_ = 0.0, start_ = 0.0;
   };
   Bound bind(const InputLayout& inputs) const;

@@ -98,6 +98,13 @@ SampledProfile::SampledProfile(std::vector<double> distance, std::vector<double>
       throw Error(origin_ + ": distance must increase strictly, but sample " + std::to_string(i) +
                   " (" + num(s_[i]) + " m) follows " + num(s_[i - 1]) + " m");
   }
+  {
+    const double dx = (s_.back() - s_.front()) / static_cast<double>(n - 1);
+    bool uniform = dx > 0.0;
+    for (std::size_t i = 1; i < n && uniform; ++i)
+      uniform = std::abs(s_[i] - s_[i - 1] - dx) <= 1e-9 * dx;
+    if (uniform) inv_dx_ = 1.0 / dx;
+  }
   // Natural cubic spline: tridiagonal system for the knot second derivatives, m0 = mn-1 = 0
   // (Thomas algorithm; diagonally dominant, so no pivoting is needed).
   m_.assign(n, 0.0);
@@ -125,9 +132,18 @@ ProfileSample SampledProfile::at(double s) const {
        << s_.back() << " m)";
     throw Error(os.str());
   }
-  auto it = std::upper_bound(s_.begin(), s_.end(), s);
-  std::size_t i = static_cast<std::size_t>(it - s_.begin());
-  i = std::clamp<std::size_t>(i, 1, s_.size() - 1) - 1;
+  std::size_t i = 0;
+  if (inv_dx_ > 0.0) {
+    // The interval of upper_bound below: s_[i] <= s < s_[i + 1], clamped to [0, n − 2].
+    const std::size_t last = s_.size() - 2;
+    i = std::min(static_cast<std::size_t>((s - s_.front()) * inv_dx_), last);
+    while (i > 0 && s_[i] > s) --i;
+    while (i < last && s_[i + 1] <= s) ++i;
+  } else {
+    auto it = std::upper_bound(s_.begin(), s_.end(), s);
+    i = static_cast<std::size_t>(it - s_.begin());
+    i = std::clamp<std::size_t>(i, 1, s_.size() - 1) - 1;
+  }
   const double h = s_[i + 1] - s_[i];
   const double a = (s_[i + 1] - s) / h, b = (s - s_[i]) / h;
   const double value = a * z_[i] + b * z_[i + 1] +

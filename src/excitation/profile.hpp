@@ -78,6 +78,9 @@ class SampledProfile final : public Profile {
  private:
   std::vector<double> s_, z_, m_;  // m_: second derivatives at the knots
   std::string origin_;
+  // Uniformly spaced knots (generated grids): the interval is found from (s − s0)/dx instead
+  // of by bisection, then corrected to the one bisection gives, so results are identical.
+  double inv_dx_ = 0.0;  // 0: not uniform
 };
 
 // The sum of several profiles (e.g. a measured profile plus a feature).

@@ -240,6 +240,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   // Output.
   if (auto out = top.child("output", false)) {
     rc.output.file = out->string("file", false).value_or("");
+    rc.output.deflate = static_cast<int>(out->integer("deflate", false, 0, 9).value_or(0));
     if (auto csv = out->child("csv", false)) {
       rc.output.csv_file = csv->string("file", true).value_or("");
       rc.output.csv_channels =

@@ -44,6 +44,9 @@ struct OutputSettings {
   std::string file;                       // HDF5 run file ("" = none)
   std::string csv_file;                   // "" = no CSV
   std::vector<std::string> csv_channels;  // empty = all states and outputs
+  // HDF5 deflate level (0..9, with the shuffle filter); 0 writes uncompressed, which costs
+  // the least per sample (deflate was ~10 % of a fast run's time).
+  int deflate = 0;
 };
 
 struct RunConfig {
