@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <deque>
+#include <mutex>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -125,6 +129,32 @@ void hermitian_ifft(const IfftGrid& g, const std::vector<Complex>& X, const std:
     x[m] = a[m].real();
     if (y) (*y)[m] = a[m].imag();
   }
+}
+
+// The left and right cells of a coherent pair (generate_road_pair): common, left and right
+// phases drawn in that order, combined per cell as √γ c + √(1 − γ) e.
+void pair_cells(const IfftGrid& g, const std::vector<double>& A, const Coherence& coh,
+                PhaseSource& phases, std::vector<Complex>& L, std::vector<Complex>& R) {
+  const std::size_t K = A.size();
+  std::vector<Complex> C(K);
+  L.resize(K);
+  R.resize(K);
+  for (std::size_t j = 0; j < K; ++j) C[j] = std::polar(0.5 * A[j], phases.next());
+  for (std::size_t j = 0; j < K; ++j) L[j] = std::polar(0.5 * A[j], phases.next());
+  for (std::size_t j = 0; j < K; ++j) R[j] = std::polar(0.5 * A[j], phases.next());
+  for (std::size_t j = 0; j < K; ++j) {
+    const double gam = coh(static_cast<double>(g.k_lo + j) * g.dOmega);
+    L[j] = std::sqrt(gam) * C[j] + std::sqrt(1.0 - gam) * L[j];
+    R[j] = std::sqrt(gam) * C[j] + std::sqrt(1.0 - gam) * R[j];
+  }
+}
+
+// splitmix64 (Steele, Lea & Flood 2014): a fixed, well-mixed map from a block number to a seed.
+std::uint64_t splitmix64(std::uint64_t x) {
+  std::uint64_t z = x + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
 }
 
 std::string method_text(const RandomProfileSpec& s, const IfftGrid* g) {
@@ -251,12 +281,184 @@ ProfileSample CosineSumProfile::at(double s) const {
   return z;
 }
 
+// --- BlockedProfile ------------------------------------------------------------------------------
+
+struct BlockedProfile::Source {
+  RandomProfileSpec spec;
+  std::optional<Coherence> coherence;  // set for a road pair (two sides)
+  std::size_t H = 0;                   // hop: a block spans 2H points, shifted by H
+  std::size_t n = 0;                   // grid points of the whole profile
+  IfftGrid grid;                       // of one block (N = 2H)
+  std::vector<double> A;               // cell amplitudes of a block
+  std::mutex mutex;
+  struct Block {
+    std::size_t b;
+    std::vector<double> z[2];  // unwindowed realisation, per side
+  };
+  std::deque<Block> cache;  // the most recently made blocks
+
+  int sides() const { return coherence ? 2 : 1; }
+
+  const Block& block(std::size_t b) {  // mutex held by the caller
+    for (const Block& k : cache)
+      if (k.b == b) return k;
+    PhaseSource phases(splitmix64(spec.seed ^ splitmix64(b)));
+    Block k{b, {}};
+    if (coherence) {
+      std::vector<Complex> L, R;
+      pair_cells(grid, A, *coherence, phases, L, R);
+      hermitian_ifft(grid, L, &R, k.z[0], &k.z[1]);
+    } else {
+      std::vector<Complex> X(A.size());
+      for (std::size_t j = 0; j < A.size(); ++j) X[j] = std::polar(0.5 * A[j], phases.next());
+      hermitian_ifft(grid, X, nullptr, k.z[0], nullptr);
+    }
+    if (cache.size() >= 6) cache.pop_front();
+    cache.push_back(std::move(k));
+    return cache.back();
+  }
+
+  // Grid values g0 … g1 (inclusive) of one side: block c+1 (first half, weight sin θ) plus
+  // block c (second half, weight cos θ), θ = π j/(2H) for the point j of chunk c.
+  void values(std::size_t g0, std::size_t g1, int side, std::vector<double>& out) {
+    std::lock_guard<std::mutex> lock(mutex);
+    out.resize(g1 - g0 + 1);
+    for (std::size_t g = g0; g <= g1;) {
+      const std::size_t c = g / H;
+      const std::vector<double>& next = block(c + 1).z[side];
+      const std::vector<double>& here = block(c).z[side];
+      const std::size_t end = std::min(g1, (c + 1) * H - 1);
+      for (; g <= end; ++g) {
+        const std::size_t j = g - c * H;
+        const double theta = pi * static_cast<double>(j) / static_cast<double>(2 * H);
+        out[g - g0] = std::sin(theta) * next[j] + std::cos(theta) * here[j + H];
+      }
+    }
+  }
+};
+
+struct BlockedProfile::Cache {
+  std::mutex mutex;
+  std::deque<std::pair<std::size_t, std::unique_ptr<SampledProfile>>> chunks;
+};
+
+namespace {
+
+constexpr std::size_t kSplineMargin = 64;  // points either side of a chunk's spline
+
+std::shared_ptr<BlockedProfile::Source> make_source(const RandomProfileSpec& s,
+                                                    const Coherence* coh) {
+  auto src = std::make_shared<BlockedProfile::Source>();
+  src->spec = s;
+  if (coh) src->coherence = *coh;
+  src->n = grid_points(s);
+  // 2H: at least 16 longest wavelengths (the single transform's rule, ifft_grid) and 2^16.
+  const double periods = 16.0 * 2.0 * pi / s.Omega_min / s.dx;
+  std::size_t H = s.block_points;
+  if (H == 0)
+    H = next_pow2(std::max<std::size_t>(static_cast<std::size_t>(std::ceil(periods)),
+                                        std::size_t{1} << 16)) /
+        2;
+  if (next_pow2(H) != H || H < 2 * kSplineMargin || static_cast<double>(2 * H) < periods)
+    throw Error("random profile: blocks of " + std::to_string(H) +
+                " points must be a power of two, at least " + std::to_string(2 * kSplineMargin) +
+                " and span at least half of 16 longest wavelengths (" +
+                std::to_string(static_cast<std::size_t>(std::ceil(periods / 2))) + " points)");
+  src->H = H;
+  RandomProfileSpec b = s;
+  b.length = static_cast<double>(2 * H - 1) * s.dx;  // ifft_grid then gives N = 2H
+  src->grid = ifft_grid(b);
+  if (src->grid.N != 2 * H) throw Error("random profile: internal block size mismatch");
+  src->A = ifft_amplitudes(b, src->grid);
+  return src;
+}
+
+std::string blocked_text(const BlockedProfile::Source& src) {
+  const RandomProfileSpec& s = src.spec;
+  return "inverse FFT in blocks (Hermitian, N = " + std::to_string(src.grid.N) +
+         " per block, ΔΩ = " + num(src.grid.dOmega) + " rad/m, cells " +
+         std::to_string(src.grid.k_lo) + " … " + std::to_string(src.grid.k_hi) + "; blocks every " +
+         std::to_string(src.H) +
+         " points, cross-faded by sine windows, block seeds splitmix64), grid " + num(s.start) +
+         " … " + num(s.start + s.dx * static_cast<double>(src.n - 1)) + " m at dx " + num(s.dx) +
+         " m (" + std::to_string(src.n) + " points, natural cubic spline)";
+}
+
+bool use_blocks(const RandomProfileSpec& s) {
+  return s.method == GenerationMethod::ifft &&
+         (s.block_points > 0 || ifft_grid(s).N > kSingleTransformPoints);
+}
+
+}  // namespace
+
+BlockedProfile::BlockedProfile(std::shared_ptr<Source> source, int side, std::string description)
+    : source_(std::move(source)),
+      side_(side),
+      description_(std::move(description)),
+      cache_(std::make_unique<Cache>()) {
+  if (!source_ || side < 0 || side >= source_->sides() || source_->n < 2)
+    throw Error("blocked profile: bad source or side");
+}
+
+BlockedProfile::~BlockedProfile() = default;
+
+double BlockedProfile::begin() const {
+  return source_->spec.start;
+}
+
+double BlockedProfile::end() const {
+  return source_->spec.start + source_->spec.dx * static_cast<double>(source_->n - 1);
+}
+
+std::size_t BlockedProfile::points() const {
+  return source_->n;
+}
+
+std::vector<double> BlockedProfile::values(std::size_t first, std::size_t last) const {
+  if (first > last || last >= source_->n)
+    throw Error("blocked profile: points " + std::to_string(first) + " … " + std::to_string(last) +
+                " are not within 0 … " + std::to_string(source_->n - 1));
+  std::vector<double> v;
+  source_->values(first, last, side_, v);
+  return v;
+}
+
+ProfileSample BlockedProfile::at(double s) const {
+  const double x0 = source_->spec.start, dx = source_->spec.dx;
+  if (!(s >= begin() && s <= end())) {
+    std::ostringstream os;
+    os << "the generated profile: distance " << s << " m is outside the profile (" << begin()
+       << " … " << end() << " m)";
+    throw Error(os.str());
+  }
+  const std::size_t n = source_->n, H = source_->H;
+  const std::size_t i = std::min(static_cast<std::size_t>((s - x0) / dx), n - 2);
+  const std::size_t c = i / H;
+  std::lock_guard<std::mutex> lock(cache_->mutex);
+  for (const auto& [k, spline] : cache_->chunks)
+    if (k == c) return spline->at(s);
+  const std::size_t g0 = c * H > kSplineMargin ? c * H - kSplineMargin : 0;
+  const std::size_t g1 = std::min(n - 1, (c + 1) * H + kSplineMargin);
+  std::vector<double> z, knots(g1 - g0 + 1);
+  source_->values(g0, g1, side_, z);
+  for (std::size_t g = g0; g <= g1; ++g) knots[g - g0] = x0 + dx * static_cast<double>(g);
+  if (cache_->chunks.size() >= 4) cache_->chunks.pop_front();
+  cache_->chunks.emplace_back(
+      c, std::make_unique<SampledProfile>(std::move(knots), std::move(z), "the generated profile"));
+  return cache_->chunks.back().second->at(s);
+}
+
 std::shared_ptr<const Profile> generate_profile(const RandomProfileSpec& s) {
   s.validate();
   const double sigma = std::sqrt(spectrum_variance(*s.spectrum, s.Omega_min, s.Omega_max, 20000));
   std::ostringstream head;
   head << "random profile of " << s.spectrum->describe() << " over " << band_text(s)
        << " (band σ = " << num(sigma) << "), seed " << s.seed << ", ";
+  if (use_blocks(s)) {
+    auto src = make_source(s, nullptr);
+    const std::string text = head.str() + blocked_text(*src);
+    return std::make_shared<BlockedProfile>(std::move(src), 0, text);
+  }
   PhaseSource phases(s.seed);
   if (s.method == GenerationMethod::ifft) {
     const IfftGrid g = ifft_grid(s);
@@ -293,6 +495,12 @@ ProfilePair generate_road_pair(const RandomProfileSpec& s, const Coherence& coh)
        << band_text(s) << " (band σ = " << num(sigma) << "), seed " << s.seed << ", ";
     return os.str();
   };
+  if (use_blocks(s)) {
+    auto src = make_source(s, &coh);
+    const std::string tail = blocked_text(*src);
+    return {std::make_shared<BlockedProfile>(src, 0, head("left") + tail),
+            std::make_shared<BlockedProfile>(src, 1, head("right") + tail)};
+  }
   PhaseSource phases(s.seed);
   // Per cell: c, e_L, e_R with the same amplitude and independent phases, drawn in that order
   // (all common phases first, then left, then right) so the pair depends on the seed only.
@@ -302,16 +510,8 @@ ProfilePair generate_road_pair(const RandomProfileSpec& s, const Coherence& coh)
   if (s.method == GenerationMethod::ifft) {
     const IfftGrid g = ifft_grid(s);
     const std::vector<double> A = ifft_amplitudes(s, g);
-    const std::size_t K = A.size();
-    std::vector<Complex> C(K), L(K), R(K);
-    for (std::size_t j = 0; j < K; ++j) C[j] = std::polar(0.5 * A[j], phases.next());
-    for (std::size_t j = 0; j < K; ++j) L[j] = std::polar(0.5 * A[j], phases.next());
-    for (std::size_t j = 0; j < K; ++j) R[j] = std::polar(0.5 * A[j], phases.next());
-    for (std::size_t j = 0; j < K; ++j) {
-      const double gam = coh(static_cast<double>(g.k_lo + j) * g.dOmega);
-      L[j] = combine(gam, C[j], L[j]);
-      R[j] = combine(gam, C[j], R[j]);
-    }
+    std::vector<Complex> L, R;
+    pair_cells(g, A, coh, phases, L, R);
     std::vector<double> zl, zr;
     hermitian_ifft(g, L, &R, zl, &zr);
     const std::string tail = method_text(s, &g) + ", " + grid_text(s, g.samples);

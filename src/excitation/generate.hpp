@@ -27,6 +27,7 @@
 // spectrum are part of the realisation too.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
@@ -66,6 +67,10 @@ struct RandomProfileSpec {
   double length = 0.0;    // m: grid from start to start + length (required on a grid)
   double dx = 0.0;        // m: grid spacing; 0 only with cosines (exact evaluation)
   int components = 1000;  // cosines only
+  // ifft only: 0 = one transform over the whole profile, unless it would exceed
+  // kSingleTransformPoints; then (or with a power of two here, the block's hop H in grid
+  // points) the profile is made in blocks as it is read (BlockedProfile).
+  std::size_t block_points = 0;
   // Throws vdsim::Error with what to change (band order, Nyquist: dx <= λ_min/2, sizes).
   void validate() const;
 };
@@ -106,8 +111,56 @@ class CosineSumProfile final : public Profile {
   std::string description_;
 };
 
-// One channel from a spectrum: a GridProfile (ifft, or cosines with dx > 0) or a
-// CosineSumProfile (cosines with dx = 0).
+// The inverse FFT of one transform over the whole profile holds N complex values (and the
+// spline three arrays of the profile's length): beyond this many points (2^20: 16 MB, ~200 km
+// of FRA track at 0.19 m) the profile is generated in blocks instead.
+inline constexpr std::size_t kSingleTransformPoints = std::size_t{1} << 20;
+
+// A long random profile made block by block as it is read, so memory stays flat whatever the
+// length (a few blocks and spline chunks are cached).
+//
+// Realisation. Block b is an independent periodic realisation of the spectrum over 2H grid
+// points (an inverse FFT as above, ΔΩ = 2π/(2H dx), 2H dx at least 16 longest wavelengths;
+// phases from std::mt19937_64 seeded with splitmix64(seed XOR splitmix64(b))). It covers grid
+// points [(b−1)H, (b+1)H) under the window sin(π q/(2H)), q the point's index in the block, so
+// each point is the sum of two blocks weighted sin and cos of the same angle: the weights'
+// squares add to one and the blocks are independent, so the variance (and the spectrum, up to
+// the window's smoothing by ±ΔΩ) is the band's at every point. A track made in blocks is a
+// different realisation from the single transform of the same seed: that one's every sample
+// depends on every phase, so producing it in pieces would need the whole N-point transform in
+// memory (134 MB for 1000 km) or O(N) work per piece. Profiles short enough for one transform
+// are made as before, bit for bit.
+//
+// Interpolation. The natural cubic spline through all points is evaluated chunk by chunk (H
+// points each): a chunk's spline is solved over the chunk plus 64 points either side, and the
+// influence of a point decays by 2 − √3 ≈ 0.27 per knot, so the chunk splines equal the global
+// natural spline through the same points to (2 − √3)^64 ≈ 1e-37 of the values.
+//
+// at() is thread-safe (the caches are locked).
+class BlockedProfile final : public Profile {
+ public:
+  struct Source;  // the block realisations (shared by the two tracks of a road pair)
+  BlockedProfile(std::shared_ptr<Source> source, int side, std::string description);
+  ~BlockedProfile() override;
+  ProfileSample at(double s) const override;
+  double begin() const override;
+  double end() const override;
+  std::string describe() const override { return description_; }
+  std::size_t points() const;  // grid points over the whole profile
+  // The grid values at points first … last (inclusive), for tests and files.
+  std::vector<double> values(std::size_t first, std::size_t last) const;
+
+ private:
+  struct Cache;
+  std::shared_ptr<Source> source_;
+  int side_;
+  std::string description_;
+  std::unique_ptr<Cache> cache_;
+};
+
+// One channel from a spectrum: a GridProfile (ifft, or cosines with dx > 0), a BlockedProfile
+// (ifft beyond kSingleTransformPoints, or when spec.block_points asks) or a CosineSumProfile
+// (cosines with dx = 0).
 std::shared_ptr<const Profile> generate_profile(const RandomProfileSpec& spec);
 
 // Left and right tracks: a common component c and independent ones e_L, e_R, all three with

@@ -32,10 +32,13 @@ RandomProfileSpec spec_of(std::shared_ptr<const Spectrum> S, double lambda_min, 
   return s;
 }
 
-const std::vector<double>& values_of(const std::shared_ptr<const Profile>& p) {
-  const auto* g = dynamic_cast<const GridProfile*>(p.get());
-  if (!g) throw Error("not a grid profile");
-  return g->values();
+// The grid values of a generated profile: one transform (GridProfile) or, beyond
+// kSingleTransformPoints (the 200 km cases below), made in blocks (BlockedProfile).
+std::vector<double> values_of(const std::shared_ptr<const Profile>& p) {
+  if (const auto* g = dynamic_cast<const GridProfile*>(p.get())) return g->values();
+  if (const auto* b = dynamic_cast<const BlockedProfile*>(p.get()))
+    return b->values(0, b->points() - 1);
+  throw Error("not a grid profile");
 }
 
 double mean_square(const std::vector<double>& z) {
@@ -220,8 +223,8 @@ TEST(GenerateRoadPair, CoherenceOfLongSamplesMatchesTheModel) {
     const double length = m == GenerationMethod::ifft ? 200000.0 : 50000.0;
     const RandomProfileSpec s = spec_of(S, 0.5, 50, length, 0.1, m, 9);
     const ProfilePair pair = generate_road_pair(s, coh);
-    const auto& L = values_of(pair.left);
-    const auto& R = values_of(pair.right);
+    const auto L = values_of(pair.left);
+    const auto R = values_of(pair.right);
     const std::size_t M = next_pow2(static_cast<std::size_t>(16 * 50 / s.dx));
     const WelchEstimate e = welch(L, R, s.dx, M);
     int compared = 0;
@@ -376,6 +379,69 @@ TEST(Fft, BluesteinForAnySize) {
     for (std::size_t m = 0; m < n; ++m)
       EXPECT_LT(std::abs(X[m] / static_cast<double>(n) - a[m]), 1e-12) << n;
   }
+}
+
+}  // namespace
+}  // namespace vdsim
+
+namespace vdsim {
+namespace {
+
+// A profile made in blocks: its chunk splines are the natural cubic spline through all its
+// points (the margins make them equal to (2 − √3)^64 ≈ 1e-37 of the values; 1e-12 of σ leaves
+// room for the round-off of two different tridiagonal solves), it reads the same in any order,
+// and the seed fixes it.
+TEST(BlockedProfile, ChunkSplinesAreTheGlobalSplineInAnyReadingOrder) {
+  auto S = std::make_shared<FraSpectrum>(4, TrackChannel::alignment);
+  RandomProfileSpec s = spec_of(S, 1.5, 30, 3000.0, 0.25, GenerationMethod::ifft, 7);
+  s.block_points = 1024;  // 2H = 2048 points = 512 m ≥ 16 × 30 m
+  const auto p = generate_profile(s);
+  const auto* b = dynamic_cast<const BlockedProfile*>(p.get());
+  ASSERT_NE(b, nullptr);
+  const std::vector<double> z = b->values(0, b->points() - 1);
+  ASSERT_EQ(z.size(), 12001u);
+  std::vector<double> x(z.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = s.start + s.dx * static_cast<double>(i);
+  const SampledProfile global(x, z, "all points");
+  const double sigma = std::sqrt(spectrum_variance(*S, s.Omega_min, s.Omega_max));
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(0.0, 3000.0);
+  std::vector<double> where(400);
+  for (auto& w : where) w = u(rng);
+  std::vector<ProfileSample> forward;
+  for (double w : where) {
+    const ProfileSample a = p->at(w), g = global.at(w);
+    forward.push_back(a);
+    EXPECT_NEAR(a.value, g.value, 1e-12 * sigma) << w;
+    EXPECT_NEAR(a.slope, g.slope, 1e-12 * sigma / s.dx) << w;
+    EXPECT_NEAR(a.curvature, g.curvature, 1e-12 * sigma / (s.dx * s.dx)) << w;
+  }
+  // Backwards, on a fresh profile of the same seed: the same values bit for bit.
+  const auto q = generate_profile(s);
+  for (std::size_t i = where.size(); i-- > 0;) {
+    const ProfileSample a = q->at(where[i]);
+    EXPECT_EQ(a.value, forward[i].value);
+    EXPECT_EQ(a.slope, forward[i].slope);
+  }
+  // Another seed: another track.
+  s.seed = 8;
+  const auto r = generate_profile(s);
+  EXPECT_NE(r->at(1234.5).value, p->at(1234.5).value);
+  EXPECT_THROW(p->at(3000.1), Error);
+}
+
+// Past kSingleTransformPoints the generator switches to blocks; below it, one transform.
+TEST(BlockedProfile, UsedOnlyBeyondTheSingleTransformLimit) {
+  auto S = std::make_shared<FraSpectrum>(4, TrackChannel::alignment);
+  const double dx = 0.25;
+  const double fits = dx * static_cast<double>(kSingleTransformPoints - 1);
+  EXPECT_NE(dynamic_cast<const GridProfile*>(
+                generate_profile(spec_of(S, 1.5, 300, fits, dx, GenerationMethod::ifft, 1)).get()),
+            nullptr);
+  EXPECT_NE(
+      dynamic_cast<const BlockedProfile*>(
+          generate_profile(spec_of(S, 1.5, 300, fits + dx, dx, GenerationMethod::ifft, 1)).get()),
+      nullptr);
 }
 
 }  // namespace
