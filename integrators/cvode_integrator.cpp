@@ -19,6 +19,8 @@
 #include <type_traits>
 #include <utility>
 
+#include "integrators/small_dense_solver.hpp"
+
 namespace vdsim {
 
 namespace {
@@ -425,8 +427,11 @@ CvodeIntegrator::CvodeIntegrator(OdeSystem& system, CvodeOptions options)
   // often stiff (contact stiffness), and it lets the analytic Jacobian serve Adams too.
   d.matrix.reset(SUNDenseMatrix(len, len, d.ctx.get()));
   if (!d.matrix) throw Error("SUNDenseMatrix failed (out of memory?).");
-  d.linear_solver.reset(SUNLinSol_Dense(d.y.get(), d.matrix.get(), d.ctx.get()));
-  if (!d.linear_solver) throw Error("SUNLinSol_Dense failed.");
+  if (o.linear_solver == CvodeOptions::LinearSolver::eigen_lu)
+    d.linear_solver.reset(make_small_dense_solver(d.n, d.ctx.get()));
+  else
+    d.linear_solver.reset(SUNLinSol_Dense(d.y.get(), d.matrix.get(), d.ctx.get()));
+  if (!d.linear_solver) throw Error("creating the dense linear solver failed (out of memory?).");
   d.check(CVodeSetLinearSolver(mem, d.linear_solver.get(), d.matrix.get()), "CVodeSetLinearSolver");
   if (o.jacobian == CvodeOptions::JacobianKind::analytic) {
     d.check(CVodeSetJacFn(mem, jac_trampoline), "CVodeSetJacFn");

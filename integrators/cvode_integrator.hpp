@@ -42,6 +42,10 @@ struct CvodeOptions {
   // needs no Jacobian or linear solve but converges only for non-stiff systems.
   enum class NonlinearSolver { newton, fixed_point };
   NonlinearSolver nonlinear_solver = NonlinearSolver::newton;
+  // Newton's linear solver: SUNDIALS' dense LU, or Eigen's partial-pivoting LU through a
+  // custom SUNLinearSolver (integrators/small_dense_solver.hpp).
+  enum class LinearSolver { dense, eigen_lu };
+  LinearSolver linear_solver = LinearSolver::dense;
   double rtol = 1e-6;
   double atol_factor = 1e-6;  // atol_i = atol_factor * state_scale(i)
   double max_step = 0.0;      // s; 0 = unlimited

@@ -197,6 +197,28 @@ CreepForces JohnsonVermeulenCreep::forces(const Creepages& xi, double normal_loa
   return scaled(k, fx, fy, mz);
 }
 
+CreepJacobian JohnsonVermeulenCreep::jacobian(const Creepages& xi, double normal_load,
+                                              const CreepCoefficients& f) const {
+  if (a_ != 0.0)
+    throw Error("JohnsonVermeulenCreep::jacobian: not available with load oscillation (a = " +
+                number(a_) + "); use finite differences of forces()");
+  CreepJacobian J;
+  if (normal_load <= 0.0) return J;
+  const double fx = -f.f11 * xi.longitudinal, fy = -f.f22 * xi.lateral, mz = f.f23 * xi.lateral;
+  // L = ∂(Fx_lin, Fy_lin, Mz_lin)/∂(ξx, ξy); the spin column stays zero.
+  const double L[3][2] = {{-f.f11, 0.0}, {0.0, -f.f22}, {0.0, f.f23}};
+  const double muN = mu_ * normal_load;
+  const double r = std::hypot(fx, fy), u = r / muN;
+  const double k = jv_ratio(u);
+  const double dk = u < 3.0 ? -1.0 / 3.0 + 2.0 * u / 27.0 : -1.0 / (u * u);
+  const double lin[3] = {fx, fy, mz};
+  for (int j = 0; j < 2; ++j) {
+    const double du = r > 0.0 ? (fx * L[0][j] + fy * L[1][j]) / (muN * r) : 0.0;
+    for (int i = 0; i < 3; ++i) J.d[i][j] = k * L[i][j] + lin[i] * dk * du;
+  }
+  return J;
+}
+
 std::string JohnsonVermeulenCreep::describe() const {
   std::string s = "Johnson-Vermeulen (mu = " + number(mu_);
   if (a_ > 0.0) s += ", normal-load oscillation a = " + number(a_);

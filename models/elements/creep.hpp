@@ -37,6 +37,12 @@ struct CreepForces {
   double spin_moment = 0.0;   // Mz, N*m
 };
 
+// Derivatives of the forces with respect to the creepages: d[i][j] = ∂F_i/∂ξ_j, rows
+// (Fx, Fy, Mz), columns (ξx, ξy, φ).
+struct CreepJacobian {
+  double d[3][3] = {};
+};
+
 class CreepLaw {
  public:
   virtual ~CreepLaw() = default;
@@ -80,6 +86,13 @@ class JohnsonVermeulenCreep final : public CreepLaw {
                      const CreepCoefficients& f) const override;
   std::string describe() const override;
   double friction_coefficient() const { return mu_; }
+  // The exact derivative of forces() with respect to the creepages (for analytic vehicle
+  // Jacobians: finite differences of the law lose about half the digits):
+  //   ∂F/∂ξ = k L + F_lin k'(u) ∂u/∂ξ,  ∂u/∂ξ_j = (Fx_lin L_xj + Fy_lin L_yj)/(μN |F_lin|),
+  // L = ∂F_lin/∂ξ, k' = −1/3 + 2u/27 (u < 3), −1/u² (u >= 3). At zero creepage it is k(0) L = L
+  // (the |F_lin| kink multiplies F_lin = 0); zero load gives zero; the spin column is zero.
+  // Throws vdsim::Error for the load-oscillation variant (a > 0), known only implicitly.
+  CreepJacobian jacobian(const Creepages& xi, double normal_load, const CreepCoefficients& f) const;
 
  private:
   double mu_, a_;

@@ -197,6 +197,9 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
     if (const auto nls = in->string("nonlinear_solver", false, {"newton", "fixed_point"}))
       s.cvode.nonlinear_solver = *nls == "fixed_point" ? CvodeOptions::NonlinearSolver::fixed_point
                                                        : CvodeOptions::NonlinearSolver::newton;
+    if (const auto ls = in->string("linear_solver", false, {"dense", "eigen_lu"}))
+      s.cvode.linear_solver = *ls == "eigen_lu" ? CvodeOptions::LinearSolver::eigen_lu
+                                                : CvodeOptions::LinearSolver::dense;
     s.cvode.max_step = in->quantity_or("max_step", "s", 0.0);
     s.cvode.initial_step = in->quantity_or("initial_step", "s", 0.0);
     if (s.cvode.max_step < 0.0) in->error_at("max_step", "must be >= 0 s (0 = no limit)");

@@ -326,6 +326,43 @@ TEST(JohnsonVermeulenCreep, PrintedValues) {
         << u;
 }
 
+// The law's own derivative against central differences of forces(), on both branches (u < 3
+// and u >= 3), across directions of the creepage vector, and at the edges. Step 1e-6 of the
+// creepage scale μN/f11: truncation (h²/6)|d³F/dξ³| ~ 1e-12 of f, rounding 1e-16 μN/h ~ 1e-10
+// of f; tolerance 1e-7 of f22 (as the law-generic test above).
+TEST(JohnsonVermeulenCreep, ExactJacobianMatchesCentralDifferences) {
+  const JohnsonVermeulenCreep jv(0.3);
+  for (double u : {0.05, 0.7, 1.5, 2.9, 3.2, 6.0}) {
+    for (double dir : {0.0, 0.4, 0.9, 1.4, 2.5}) {
+      const Creepages xi = at_u(u, dir, 1e-3);
+      const CreepJacobian J = jv.jacobian(xi, kN, kF);
+      for (int j = 0; j < 3; ++j) {
+        const double h = 1e-6 * (j == 2 ? kMuN / kF.f23 : kMuN / kF.f11);
+        double xp[3] = {xi.longitudinal, xi.lateral, xi.spin}, xm[3] = {xp[0], xp[1], xp[2]};
+        xp[j] += h;
+        xm[j] -= h;
+        const CreepForces Fp = jv.forces({xp[0], xp[1], xp[2]}, kN, kF);
+        const CreepForces Fm = jv.forces({xm[0], xm[1], xm[2]}, kN, kF);
+        const double fd[3] = {(Fp.longitudinal - Fm.longitudinal) / (2 * h),
+                              (Fp.lateral - Fm.lateral) / (2 * h),
+                              (Fp.spin_moment - Fm.spin_moment) / (2 * h)};
+        for (int i = 0; i < 3; ++i)
+          EXPECT_TRUE(close(J.d[i][j], fd[i], 0.0, 1e-7 * kF.f22))
+              << "u=" << u << " dir=" << dir << " dF" << i << "/dxi" << j;
+      }
+    }
+  }
+  // Zero creepage: the linear law's coefficients exactly; zero load: nothing.
+  const CreepJacobian J0 = jv.jacobian({}, kN, kF);
+  EXPECT_EQ(J0.d[0][0], -kF.f11);
+  EXPECT_EQ(J0.d[1][1], -kF.f22);
+  EXPECT_EQ(J0.d[2][1], kF.f23);
+  EXPECT_EQ(J0.d[0][1], 0.0);
+  const CreepJacobian Jn = jv.jacobian(at_u(1.0, 0.5, 0.0), 0.0, kF);
+  EXPECT_EQ(Jn.d[1][1], 0.0);
+  EXPECT_THROW(JohnsonVermeulenCreep(0.3, 0.2).jacobian({}, kN, kF), Error);
+}
+
 TEST(JohnsonVermeulenCreep, ContinuousWithContinuousSlopeAtThree) {
   const JohnsonVermeulenCreep law(kMu);
   auto phi = [&](double u) { return resultant(law.forces(at_u(u, 0.6), kN, kF)) / kMuN; };

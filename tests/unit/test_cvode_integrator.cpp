@@ -624,3 +624,37 @@ TEST(CvodeIntegrator, MaxStepIsHonoured) {
 
 }  // namespace
 }  // namespace vdsim
+
+namespace vdsim {
+namespace {
+
+// The Eigen LU linear solver (integrators/small_dense_solver.hpp) against the same closed form
+// of the stiff system, with the test above's tolerance, and against SUNDIALS' dense solver:
+// both solve the same Newton systems with partial pivoting, so the runs agree to far below the
+// tolerance (1e-3 of it: round-off in the LU differs, the step sequence may differ slightly).
+TEST(CvodeIntegrator, EigenLuSolverSolvesStiffSystemLikeTheDenseOne) {
+  StiffLinear sys;
+  CvodeOptions o = tight(CvodeOptions::Method::bdf, 1e-8);
+  CvodeOptions e = o;
+  e.linear_solver = CvodeOptions::LinearSolver::eigen_lu;
+  CvodeIntegrator dense(sys, o), eigen(sys, e);
+  Vector xd(2), xe(2);
+  xd << 1.0, 0.0;
+  xe = xd;
+  dense.initialize(0.0, xd);
+  eigen.initialize(0.0, xe);
+  for (double t_out : {1e-4, 1e-3, 0.1, 1.0, 10.0}) {
+    dense.advance(t_out, xd);
+    eigen.advance(t_out, xe);
+    for (int i = 0; i < 2; ++i) {
+      EXPECT_TRUE(
+          close(xe[i], StiffLinear::exact(i, t_out), kGlobal * o.rtol, kGlobal * o.atol_factor))
+          << "x[" << i << "] at t = " << t_out;
+      EXPECT_TRUE(close(xe[i], xd[i], 1e-3 * kGlobal * o.rtol, 1e-3 * kGlobal * o.atol_factor));
+    }
+  }
+  EXPECT_LT(eigen.statistics().steps, 3000);
+}
+
+}  // namespace
+}  // namespace vdsim
