@@ -118,3 +118,5 @@ endif()
 # Benchmark executable (not a test; tests/bench/README.md).
 add_executable(bench_contact_table bench/bench_contact_table.cpp)
 target_link_libraries(bench_contact_table PRIVATE vdsim_test_support vdsim_io_config)
+# Speed (issue 15): exact stepping of linear models
+vdsim_test(unit/test_exact_linear vdsim_io_config vdsim_sim)

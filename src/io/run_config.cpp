@@ -10,6 +10,7 @@
 #include "io/model_factory.hpp"
 #include "io/profile_reader.hpp"
 #include "io/profile_spec.hpp"
+#include "sim/linear_form.hpp"
 
 namespace vdsim::io {
 
@@ -163,9 +164,19 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
 
   // Integrator.
   if (auto in = top.child("integrator", false)) {
-    const std::string method = in->string("method", false, {"bdf", "adams", "rk4"}).value_or("bdf");
-    s.method =
-        method == "rk4" ? SimulationSettings::Method::rk4 : SimulationSettings::Method::cvode;
+    const std::string method =
+        in->string("method", false, {"bdf", "adams", "rk4", "exact_linear"}).value_or("bdf");
+    s.method = method == "rk4"            ? SimulationSettings::Method::rk4
+               : method == "exact_linear" ? SimulationSettings::Method::exact_linear
+                                          : SimulationSettings::Method::cvode;
+    if (method == "exact_linear" && model) {
+      try {
+        (void)affine_form(*model);
+      } catch (const Error& e) {
+        in->error_at("method", std::string("exact_linear needs a linear time-invariant model: ") +
+                                   e.what() + "; use bdf or adams");
+      }
+    }
     s.cvode.method = method == "adams" ? CvodeOptions::Method::adams : CvodeOptions::Method::bdf;
     s.cvode.rtol = in->number("rtol", false).value_or(1e-6);
     if (!(s.cvode.rtol > 0.0 && s.cvode.rtol < 1.0))
@@ -187,6 +198,9 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
     if (const auto nls = in->string("nonlinear_solver", false, {"newton", "fixed_point"}))
       s.cvode.nonlinear_solver = *nls == "fixed_point" ? CvodeOptions::NonlinearSolver::fixed_point
                                                        : CvodeOptions::NonlinearSolver::newton;
+    if (const auto ls = in->string("linear_solver", false, {"dense", "eigen_lu"}))
+      s.cvode.linear_solver = *ls == "eigen_lu" ? CvodeOptions::LinearSolver::eigen_lu
+                                                : CvodeOptions::LinearSolver::dense;
     s.cvode.max_step = in->quantity_or("max_step", "s", 0.0);
     s.cvode.initial_step = in->quantity_or("initial_step", "s", 0.0);
     if (s.cvode.max_step < 0.0) in->error_at("max_step", "must be >= 0 s (0 = no limit)");
@@ -230,6 +244,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   // Output.
   if (auto out = top.child("output", false)) {
     rc.output.file = out->string("file", false).value_or("");
+    rc.output.deflate = static_cast<int>(out->integer("deflate", false, 0, 9).value_or(0));
     if (auto csv = out->child("csv", false)) {
       rc.output.csv_file = csv->string("file", true).value_or("");
       rc.output.csv_channels =
@@ -284,6 +299,8 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   std::ostringstream integ;
   if (s.method == SimulationSettings::Method::rk4) {
     integ << "rk4 step " << s.rk4_step << " s";
+  } else if (s.method == SimulationSettings::Method::exact_linear) {
+    integ << "exact_linear rtol " << s.cvode.rtol;
   } else {
     integ << (s.cvode.method == CvodeOptions::Method::bdf ? "bdf" : "adams") << " rtol "
           << s.cvode.rtol << " atol_factor " << s.cvode.atol_factor << " jacobian "
