@@ -85,3 +85,5 @@ vdsim_test(unit/test_ride_filters vdsim_analysis)
 vdsim_test(unit/test_ride_indices vdsim_analysis)
 vdsim_test(unit/test_ride_config vdsim_io_config)
 vdsim_test(unit/test_ride_table vdsim_io_hdf5)
+# Periodic orbits (issue 18): shooting, Floquet multipliers, continuation against closed forms
+vdsim_test(unit/test_periodic_orbit vdsim_studies)
