@@ -12,8 +12,13 @@ Limit-cycle amplitude (max |channel| over the measuring window) against speed, o
 channel and file: filled markers where the limit cycle is sustained, open where it decays. The
 linear critical speed is a dashed vertical line, the lowest sustained speed a dotted one, and the
 onset classification (supercritical/soft or subcritical/hard) goes into the title. A bisection
-file (`vdsim hunting --mode bisection`) adds its nonlinear critical speed and bracket. Needs only
-numpy, matplotlib (and h5py for .h5 files).
+file (`vdsim hunting --mode bisection`) adds its nonlinear critical speed and bracket. A
+continuation file (`vdsim hunting --mode continuation`: the periodic-orbit branch) is drawn as
+lines, stable solid and unstable dashed, from its Hopf point, with its folds (stars, speed
+labelled) and other bifurcations marked; time-domain files given beside it appear as markers.
+Needs only numpy, matplotlib (and h5py for .h5 files).
+
+  plot_hunting.py cont.csv bif.csv --label continuation --label "time runs" -o branch.png
 """
 
 import argparse
@@ -41,6 +46,8 @@ SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6, "ft/s": 1.0 / 0.3048, "mph": 1.0 / 0.447
 SWEEP_COLUMNS = ("speed", "sustained")
 ONSET_COLUMNS = ("linear_critical_speed", "lowest_sustained_speed")
 BISECTION_COLUMNS = ("nonlinear_critical_speed", "bracket_low")
+CONTINUATION_COLUMNS = ("speed", "period", "max_multiplier", "stable")
+SPECIAL_COLUMNS = ("speed", "period", "refined")
 PREFIX = "amplitude_"
 
 
@@ -101,12 +108,18 @@ class Input:
         sweep = next((t for t in tables if all(t.has(c) for c in SWEEP_COLUMNS) and
                       any(c.startswith(PREFIX) for c in t.columns)), None)
         bis = next((t for t in tables if all(t.has(c) for c in BISECTION_COLUMNS)), None)
+        cont = next((t for t in tables if all(t.has(c) for c in CONTINUATION_COLUMNS) and
+                     any(c.startswith(PREFIX) for c in t.columns)), None)
+        if cont is not None and sweep is None:
+            self.read_continuation(path, cont, tables, amplitude_unit)
+            return
         if sweep is None and bis is None:
             have = "; ".join(f"'{t.title or t.name}' ({', '.join(t.columns) or 'no columns'})"
                              for t in tables)
             raise UserError(f"{path}: no hunting table (a bifurcation/ramp table with columns "
-                            f"speed, sustained, amplitude_<channel>, or a bisection table with "
-                            f"nonlinear_critical_speed, bracket_low); the file has: {have}")
+                            f"speed, sustained, amplitude_<channel>, a bisection table with "
+                            f"nonlinear_critical_speed, bracket_low, or a continuation table "
+                            f"with speed, period, max_multiplier, stable); the file has: {have}")
         self.kind = "sweep" if sweep is not None else "bisection"
         self.vlin = None
         if self.kind == "bisection":
@@ -162,6 +175,57 @@ class Input:
         if self.vlin is not None and not math.isfinite(self.vlin):
             self.vlin = None  # vdsim writes nan when no linear critical speed is in range
 
+    def read_continuation(self, path, t, tables, amplitude_unit):
+        """A periodic-orbit branch (vdsim hunting --mode continuation) and its special points."""
+        self.kind, self.table = "continuation", t
+        if t.rows == 0:
+            raise UserError(f"{path}: the branch table '{t.title or t.name}' has no points")
+        self.mode = "continuation"
+        self.speed = to_ms(t, "speed", path)  # in branch order: not sorted
+        self.stable = t.column("stable") > 0.5
+        self.channels = [c[len(PREFIX):] for c in t.columns if c.startswith(PREFIX)]
+        self.units = {c: t.unit(PREFIX + c) or (amplitude_unit or "") for c in self.channels}
+        self.unit_given = {c: bool(t.unit(PREFIX + c)) for c in self.channels}
+        self.vlin, self.lowest = None, math.inf
+        for n in t.notes:
+            m = re.search(r"linear critical speed\s+(\S+)\s*m/s", n)
+            if m:
+                try:
+                    self.vlin = float(m.group(1))
+                except ValueError:
+                    pass
+        if self.vlin is not None and not math.isfinite(self.vlin):
+            self.vlin = None
+        sp = next((o for o in tables if o is not t and all(o.has(c) for c in SPECIAL_COLUMNS)
+                   and o.text is not None), None)
+        self.special = []  # (kind, speed m/s, {channel: amplitude}, refined)
+        if sp is not None:
+            v = to_ms(sp, "speed", path)
+            for i in range(sp.rows):
+                amps = {c: float(sp.column(PREFIX + c)[i]) for c in self.channels
+                        if sp.has(PREFIX + c)}
+                self.special.append((sp.text[i].strip(), float(v[i]), amps,
+                                     sp.column("refined")[i] > 0.5))
+        folds = [v for k, v, _, _ in self.special if k == "fold"]
+        self.lowest_fold = min(folds) if folds else math.inf
+        self.onset = ("branch with folds: lowest fold " if folds else "branch without folds")
+        if self.stable.any():
+            self.lowest = float(self.speed[self.stable].min())
+
+    def branch(self, channel):
+        """(speed m/s, amplitude in display units, stable, display unit), in branch order, with
+        the Hopf point (amplitude 0) first when the branch starts there."""
+        a = self.table.column(PREFIX + channel)
+        v, st = self.speed, self.stable
+        hopf = [x for x in self.special if x[0] == "hopf"]
+        if hopf:
+            v = np.concatenate([[hopf[0][1]], v])
+            a = np.concatenate([[0.0], a])
+            st = np.concatenate([[st[0]], st])
+        unit = self.units[channel]
+        k = 1e3 if unit == "m" else 1.0
+        return v, a * k, st, ("mm" if unit == "m" else unit), k
+
     def amplitude(self, channel):
         """(speed m/s, amplitude in display units, sustained, stopped, display unit), by speed."""
         order = np.argsort(self.speed, kind="stable")
@@ -206,6 +270,17 @@ def fmt_speed(v_ms, unit):
 def list_inputs(inputs, unit):
     for s in inputs:
         t = s.table
+        if s.kind == "continuation":
+            print(f"{s.path}: '{t.title}', {t.rows} points, {fmt_speed(s.speed.min(), unit)} … "
+                  f"{fmt_speed(s.speed.max(), unit)}, stable at {int(s.stable.sum())}")
+            for n in t.notes:
+                print(f"  note: {n}")
+            for kind, v, amps, refined in s.special:
+                a = ", ".join(f"{c} {x:.4g}" for c, x in amps.items())
+                print(f"  {kind} at {fmt_speed(v, unit)}{' (refined)' if refined else ''}"
+                      f"{': ' + a if a else ''}")
+            print(f"  channels: {' '.join(s.channels)}")
+            continue
         if s.kind == "bisection":
             print(f"{s.path}: '{t.title}'")
             print(f"  nonlinear critical speed {fmt_speed(s.v_nl, unit)} (bracket "
@@ -262,12 +337,23 @@ def vline_label(ax, x, text, colour, top, left):
                 bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.8))
 
 
-def title_for(sweeps, bisections, args, unit):
+def title_for(sweeps, bisections, args, unit, conts=()):
     if args.title:
         return args.title
-    modes = list(dict.fromkeys(s.mode for s in sweeps))
+    conts = list(conts)
+    modes = list(dict.fromkeys(s.mode for s in conts + sweeps))
     title = f"{' / '.join(modes)}: limit-cycle amplitude vs speed — " + \
-        ", ".join(os.path.basename(s.path) for s in sweeps + bisections)
+        ", ".join(os.path.basename(s.path) for s in conts + sweeps + bisections)
+    if conts and not sweeps:
+        c = conts[0]
+        line = "periodic-orbit branch"
+        if c.vlin is not None:
+            line += f" — Hopf (linear critical speed) {fmt_speed(c.vlin, unit)}"
+        if finite(c.lowest_fold):
+            line += f", lowest fold {fmt_speed(c.lowest_fold, unit)}"
+        if finite(c.lowest):
+            line += f", lowest stable orbit {fmt_speed(c.lowest, unit)}"
+        return title + "\n" + line
     onsets = [s.onset for s in sweeps]
     if len(set(onsets)) == 1:
         line = f"onset: {onsets[0]}"
@@ -278,15 +364,84 @@ def title_for(sweeps, bisections, args, unit):
         line += f" — linear critical speed {fmt_speed(vl[0], unit)}"
     if len(sweeps) == 1 and finite(sweeps[0].lowest):
         line += f", lowest sustained {fmt_speed(sweeps[0].lowest, unit)}"
+    for c in conts:
+        if finite(c.lowest_fold):
+            line += f", fold {fmt_speed(c.lowest_fold, unit)} ({c.label})"
     for b in bisections:
         line += f", nonlinear critical {fmt_speed(b.v_nl, unit)}"
     return title + "\n" + line
 
 
-def plot(sweeps, bisections, channels, args):
+def draw_continuations(ax, conts, channels, chan_cols, k_unit, unit, many, handles):
+    """Branches: stable solid, unstable dashed; folds as stars (speed labelled), other
+    bifurcations as diamonds. Returns the amplitude units drawn."""
+    units = set()
+    kinds = set()
+    for k, s in enumerate(conts):
+        for j, c in enumerate(channels):
+            if c not in s.channels:
+                continue
+            v, a, st, u, scale = s.branch(c)
+            units.add(u)
+            col = chan_cols[c] if not many else colours(len(conts))[k]
+            x = v * k_unit
+            # runs of equal stability, each joined to the next point so the line is unbroken
+            start = 0
+            for i in range(1, len(x) + 1):
+                if i == len(x) or st[i] != st[start]:
+                    end = min(i + 1, len(x))
+                    ax.plot(x[start:end], a[start:end], "-" if st[start] else "--", color=col,
+                            linewidth=2.0 if st[start] else 1.4, zorder=4)
+                    start = i
+            name = f"{s.label}: {c}" if many else f"{c} (continuation)"
+            handles.append(Line2D([], [], color=col, linewidth=2.0, label=name))
+            for kind, vs, amps, refined in s.special:
+                if kind == "hopf":
+                    ax.plot(vs * k_unit, 0.0, "o", color=col, markersize=7, zorder=6,
+                            clip_on=False)
+                    kinds.add("hopf")
+                    continue
+                if c not in amps:
+                    continue
+                y = amps[c] * scale
+                if kind == "fold":
+                    ax.plot(vs * k_unit, y, "*", color="tab:red", markersize=15,
+                            markeredgecolor="k", zorder=7)
+                    if j == 0:
+                        ax.annotate(f"fold {vs * k_unit:.4g} {unit}", xy=(vs * k_unit, y),
+                                    xytext=(8, -14), textcoords="offset points",
+                                    fontsize="small", color="tab:red", zorder=7,
+                                    bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none",
+                                              alpha=0.8))
+                    kinds.add("fold")
+                else:
+                    ax.plot(vs * k_unit, y, "D", color="tab:purple", markersize=8,
+                            markeredgecolor="k", zorder=7)
+                    if j == 0:
+                        ax.annotate(kind, xy=(vs * k_unit, y), xytext=(8, 6),
+                                    textcoords="offset points", fontsize="small",
+                                    color="tab:purple", zorder=7)
+                    kinds.add("other")
+    handles.append(Line2D([], [], color="0.3", linewidth=2.0, label="stable periodic orbit"))
+    handles.append(Line2D([], [], color="0.3", linestyle="--", linewidth=1.4,
+                          label="unstable periodic orbit"))
+    if "hopf" in kinds:
+        handles.append(Line2D([], [], color="0.3", marker="o", linestyle="none",
+                              label="Hopf point (linear critical speed)"))
+    if "fold" in kinds:
+        handles.append(Line2D([], [], color="tab:red", marker="*", markersize=12,
+                              markeredgecolor="k", linestyle="none", label="fold"))
+    if "other" in kinds:
+        handles.append(Line2D([], [], color="tab:purple", marker="D", markeredgecolor="k",
+                              linestyle="none", label="branch point / period doubling / torus"))
+    return units
+
+
+def plot(sweeps, bisections, channels, args, conts=()):
     unit, k_unit = args.speed_unit, SPEED_UNITS[args.speed_unit]
     fig, ax = plt.subplots(figsize=(13, 6.5))
-    many = len(sweeps) > 1
+    conts = list(conts)
+    many = len(sweeps) > 1 or len(conts) > 1
     file_cols = colours(len(sweeps + bisections)) if many else ["k"] * (1 + len(bisections))
     chan_cols = dict(zip(channels, colours(len(channels))))
     markers = ["o", "s", "^", "D", "v", "P", "X", "<", ">"]
@@ -296,9 +451,10 @@ def plot(sweeps, bisections, channels, args):
         for j, c in enumerate(channels):
             if c in s.channels:
                 curves.append((k, j, c) + s.amplitude(c))
-    amp_units = {cv[-1] for cv in curves}
-    mixed = len(amp_units) > 1
     handles, stopped_any = [], []
+    amp_units = {cv[-1] for cv in curves} | draw_continuations(
+        ax, conts, channels, chan_cols, k_unit, unit, len(conts) > 1, handles)
+    mixed = len(amp_units) > 1
     for k, j, c, v, a, sus, stopped, u in curves:
         s = sweeps[k]
         col = file_cols[k] if many else chan_cols[c]
@@ -329,6 +485,8 @@ def plot(sweeps, bisections, channels, args):
 
     # Vertical lines. Linear critical speeds that agree (0.1 %) share one line and label.
     lin = [(s.vlin, k) for k, s in enumerate(sweeps + bisections) if s.vlin is not None]
+    if not lin:
+        lin = [(s.vlin, 0) for s in conts if s.vlin is not None][:1]
     agree = bool(lin) and max(v for v, _ in lin) - min(v for v, _ in lin) <= \
         1e-3 * max(abs(v) for v, _ in lin)
     lines = lin[:1] if agree else lin
@@ -343,7 +501,7 @@ def plot(sweeps, bisections, channels, args):
                               label="linear critical speed (eigenvalues)"))
 
     low = [(s.lowest, k) for k, s in enumerate(sweeps) if finite(s.lowest)]
-    xs = np.concatenate([s.speed for s in sweeps]) * k_unit
+    xs = np.concatenate([s.speed for s in sweeps + conts]) * k_unit
     span = (xs.max() - xs.min()) or 1.0
     for v, k in low:
         col = file_cols[k] if many else "0.25"
@@ -378,10 +536,11 @@ def plot(sweeps, bisections, channels, args):
                               label=f"nonlinear critical speed {fmt_speed(b.v_nl, unit)} "
                                     f"({b.label}; bracket shaded)"))
 
-    handles.append(Line2D([], [], color="0.4", marker="o", linestyle="none",
-                          label="sustained limit cycle"))
-    handles.append(Line2D([], [], color="0.4", marker="o", markerfacecolor="white",
-                          linestyle="none", label="not sustained (decaying)"))
+    if sweeps:
+        handles.append(Line2D([], [], color="0.4", marker="o", linestyle="none",
+                              label="sustained limit cycle" + (" (time runs)" if conts else "")))
+        handles.append(Line2D([], [], color="0.4", marker="o", markerfacecolor="white",
+                              linestyle="none", label="not sustained (decaying)"))
     if stopped_any:
         why = ", ".join(dict.fromkeys(stopped_any))
         handles.append(Line2D([], [], color="0.4", marker="x", markeredgewidth=2,
@@ -405,7 +564,7 @@ def plot(sweeps, bisections, channels, args):
     # outside, right of the plot: nothing on the axes (curves, line labels) is hidden
     ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize="small",
               borderaxespad=0.0)
-    fig.suptitle(title_for(sweeps, bisections, args, unit), fontsize="medium")
+    fig.suptitle(title_for(sweeps, bisections, args, unit, conts), fontsize="medium")
     fig.tight_layout()
     return fig
 
@@ -421,21 +580,22 @@ def main(argv=None):
         inputs = [Input(p, lab, args.amplitude_unit) for p, lab in zip(args.tables, labels)]
         sweeps = [s for s in inputs if s.kind == "sweep"]
         bisections = [s for s in inputs if s.kind == "bisection"]
+        conts = [s for s in inputs if s.kind == "continuation"]
         if args.list:
             list_inputs(inputs, args.speed_unit)
             return 0
-        if not sweeps:
+        if not sweeps and not conts:
             raise UserError(f"{', '.join(args.tables)}: only bisection tables; the plot needs a "
                             "bifurcation or ramp table (vdsim hunting --mode bifurcation, the "
                             "default) to draw the bisection result over")
-        channels = select_channels(sweeps, split_channels(args.channels))
-        missing = sorted({c for s in sweeps for c in channels if c in s.channels
+        channels = select_channels(sweeps + conts, split_channels(args.channels))
+        missing = sorted({c for s in sweeps + conts for c in channels if c in s.channels
                           and not s.units[c]})
         if missing:
             print(f"plot_hunting.py: note: the table gives no unit for {', '.join(missing)}; "
                   "plotted as written (--amplitude-unit m to plot metres in mm)",
                   file=sys.stderr)
-        fig = plot(sweeps, bisections, channels, args)
+        fig = plot(sweeps, bisections, channels, args, conts)
         out = args.output or os.path.splitext(args.tables[0])[0] + ".png"
         fig.savefig(out, dpi=120)
         print(f"wrote {out}")

@@ -6,6 +6,7 @@
 
 #include "analysis/modes.hpp"
 #include "cli/commands.hpp"
+#include "cli/hunting_continuation.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -21,6 +22,7 @@ struct Options {
   std::vector<std::string> overrides, channels;
   double settle = 20.0, measure = 5.0, survival = 0.5, sustain = 0.99;
   bool force = false;
+  ContinuationOptions continuation;
 };
 
 int run_hunting(const Options& o) {
@@ -67,6 +69,8 @@ int run_hunting(const Options& o) {
         "  the instability at the top speed sets in at {} (a lower window closes again); the "
         "branch is compared with that\n",
         speed_text(vtop));
+  if (o.mode == "continuation")
+    return run_continuation(rc, r, s, vref, speed_text, o.continuation, o.csv, o.h5, o.force);
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<ResultTable> tables;
   std::vector<std::string> names;
@@ -140,7 +144,10 @@ void add_hunting_command(CLI::App& app, std::map<std::string, Command>& commands
       "speed\n"
       "               starting from the previous end state (continuation);\n"
       "  ramp-down / ramp-up  the same without settling (a slow speed ramp in steps);\n"
-      "  bisection    the lowest speed at which a limit cycle grown at the top speed survives.\n"
+      "  bisection    the lowest speed at which a limit cycle grown at the top speed survives;\n"
+      "  continuation the periodic-orbit branch found exactly (shooting + pseudo-arclength\n"
+      "               continuation in speed from the Hopf point or a time-run cycle): stable and\n"
+      "               unstable parts, Floquet multipliers, folds (the nonlinear critical speed).\n"
       "The linear critical speed is printed beside, and the onset classified as subcritical\n"
       "(hard: cycles survive below it) or supercritical (soft).\n"
       "Example: vdsim hunting configs/manchester/vehicle1_nonlinear.yaml --speeds 40:100:5 "
@@ -148,8 +155,9 @@ void add_hunting_command(CLI::App& app, std::map<std::string, Command>& commands
   sub->add_option("config", o->config, "run configuration (YAML)")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--mode", o->mode, "bifurcation (default), ramp-down, ramp-up, bisection")
-      ->check(CLI::IsMember({"bifurcation", "ramp-down", "ramp-up", "bisection"}));
+  sub->add_option("--mode", o->mode,
+                  "bifurcation (default), ramp-down, ramp-up, bisection, continuation")
+      ->check(CLI::IsMember({"bifurcation", "ramp-down", "ramp-up", "bisection", "continuation"}));
   sub->add_option("--speeds", o->speeds, "FROM:TO:STEP (bisection: FROM:TO brackets)")->required();
   sub->add_option("--channels", o->channels, "amplitude channels (default ws1.y,ws2.y)")
       ->delimiter(',');
@@ -169,6 +177,7 @@ void add_hunting_command(CLI::App& app, std::map<std::string, Command>& commands
   sub->add_option("--csv", o->csv, "write the tables as CSV");
   sub->add_option("-o,--output", o->h5, "write the tables as HDF5");
   sub->add_flag("-f,--force", o->force, "overwrite existing output files");
+  add_continuation_options(*sub, o->continuation);
   commands["hunting"] = [o] { return run_hunting(*o); };
 }
 

@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "analysis/linearise.hpp"
 #include "core/errors.hpp"
@@ -30,13 +31,37 @@ double psi(const PeriodicOrbit& o, double shift) {  // Π (μ_i + shift), real f
     if (k != o.trivial) p *= o.multipliers[k] + shift;
   return p.real();
 }
-int complex_outside(const PeriodicOrbit& o) {
-  int c = 0;
+bool is_complex(std::complex<double> m) {
+  return std::abs(m.imag()) > 1e-6 * std::abs(m);
+}
+
+// The sign of each test function, taken only where it is clear: no non-trivial multiplier within
+// `band` of the point where it would change (+1, −1, the unit circle). Multipliers carry the
+// finite-difference error (~1e-4), and on a branch that is nearly neutral (a near-vertical one
+// off a Hopf point, a multiplier ≈ 1 for long stretches) the raw signs flicker; a change is
+// reported when the clear sign changes.
+struct Signs {
+  std::optional<bool> lp, pd;  // Π(μ − 1) > 0, Π(μ + 1) > 0
+  std::optional<int> ns;       // complex multipliers outside the unit circle
+};
+Signs signs(const PeriodicOrbit& o, double band) {
+  double d_lp = INFINITY, d_pd = INFINITY, d_ns = INFINITY;
+  int outside = 0;
   for (Eigen::Index k = 0; k < o.multipliers.size(); ++k) {
+    if (k == o.trivial) continue;
     const auto m = o.multipliers[k];
-    if (k != o.trivial && std::abs(m.imag()) > 1e-6 * std::abs(m) && std::abs(m) > 1.0) ++c;
+    d_lp = std::min(d_lp, std::abs(m - 1.0));
+    d_pd = std::min(d_pd, std::abs(m + 1.0));
+    if (is_complex(m)) {
+      d_ns = std::min(d_ns, std::abs(std::abs(m) - 1.0));
+      if (std::abs(m) > 1.0) ++outside;
+    }
   }
-  return c;
+  Signs s;
+  if (d_lp > band) s.lp = psi(o, -1.0) > 0;
+  if (d_pd > band) s.pd = psi(o, 1.0) > 0;
+  if (d_ns > band) s.ns = outside;
+  return s;
 }
 
 class Continuation {
@@ -52,6 +77,7 @@ class Continuation {
     n.tangent = sys_.tangent(c.H, previous);
     n.section = sys_.section_through(c.z);
     n.orbit = sys_.orbit(c);
+    n.orbit.marginal = std::abs(n.orbit.max_multiplier - 1.0) < s_.multiplier_band;
     return n;
   }
 
@@ -62,6 +88,7 @@ class Continuation {
 
   void run(Node cur) {
     double ds = s_.step;
+    last_ = signs(cur.orbit, s_.multiplier_band);
     out_.points.push_back(cur.orbit);
     for (;;) {
       if (s_.interrupt && s_.interrupt->load()) {
@@ -110,16 +137,37 @@ class Continuation {
  private:
   void detect(const Node& a, const Node& b, double ds) {
     const double ta = a.tangent[ip_], tb = b.tangent[ip_];
-    const bool fold = (ta > 0) != (tb > 0);
-    if (fold) out_.special.push_back(refine_fold(a, b, ds));
-    const double la = psi(a.orbit, -1.0), lb = psi(b.orbit, -1.0);
-    if (!fold && (la > 0) != (lb > 0))
-      out_.special.push_back(interpolated("branch point", a, b, la, lb));
-    const double pa = psi(a.orbit, 1.0), pb = psi(b.orbit, 1.0);
-    if ((pa > 0) != (pb > 0)) out_.special.push_back(interpolated("period doubling", a, b, pa, pb));
-    if (complex_outside(a.orbit) != complex_outside(b.orbit)) {
-      const double ma = a.orbit.max_multiplier - 1.0, mb = b.orbit.max_multiplier - 1.0;
-      out_.special.push_back(interpolated("torus", a, b, ma, mb));
+    if ((ta > 0) != (tb > 0)) {
+      const SpecialPoint f = refine_fold(a, b, ds);
+      // A real fold is an extremum of the speed: beyond both neighbours. A sign change of a
+      // tangent component that is only noise (a near-vertical branch) refines to a point
+      // between them.
+      const double va = a.orbit.parameter, vb = b.orbit.parameter, tol = 1e-9 * std::abs(va);
+      const bool extremum = f.speed > std::max(va, vb) + tol || f.speed < std::min(va, vb) - tol;
+      if (!f.refined || extremum) {
+        out_.special.push_back(f);
+        fold_since_lp_ = true;
+      }
+    }
+    const Signs sb = signs(b.orbit, s_.multiplier_band);
+    if (sb.lp) {
+      if (last_.lp && *last_.lp != *sb.lp && !fold_since_lp_)
+        out_.special.push_back(
+            interpolated("branch point", a, b, psi(a.orbit, -1.0), psi(b.orbit, -1.0)));
+      last_.lp = sb.lp;
+      fold_since_lp_ = false;
+    }
+    if (sb.pd) {
+      if (last_.pd && *last_.pd != *sb.pd)
+        out_.special.push_back(
+            interpolated("period doubling", a, b, psi(a.orbit, 1.0), psi(b.orbit, 1.0)));
+      last_.pd = sb.pd;
+    }
+    if (sb.ns) {
+      if (last_.ns && *last_.ns != *sb.ns)
+        out_.special.push_back(interpolated("torus", a, b, a.orbit.max_multiplier - 1.0,
+                                            b.orbit.max_multiplier - 1.0));
+      last_.ns = sb.ns;
     }
   }
 
@@ -182,6 +230,8 @@ class Continuation {
   const ContinuationSettings& s_;
   OrbitBranch& out_;
   Eigen::Index ip_;  // index of the speed in z
+  Signs last_;       // the last clear signs of the test functions
+  bool fold_since_lp_ = false;
 };
 
 void check(const ContinuationSettings& s) {
@@ -299,7 +349,9 @@ ResultTable branch_table(const OrbitBranch& b, const std::vector<std::string>& c
                {p.max_multiplier, p.stable ? 1.0 : 0.0, p.flange_contact ? 1.0 : 0.0,
                 static_cast<double>(p.events), static_cast<double>(p.iterations), p.residual});
     t.rows.push_back(row);
-    t.row_text.push_back(p.stable ? "stable" : "unstable");
+    t.row_text.push_back(p.marginal ? (p.stable ? "stable (marginal)" : "unstable (marginal)")
+                         : p.stable ? "stable"
+                                    : "unstable");
   }
   t.notes.push_back("stop: " + b.stop_reason);
   return t;

@@ -16,8 +16,11 @@
 //   test functions: the speed component of the tangent (fold), Π(μ_i − 1) (a real multiplier
 //   through +1: fold, or a branch point when the tangent does not turn), Π(μ_i + 1) (period
 //   doubling), the count of complex multipliers outside the unit circle (torus / Neimark–
-//   Sacker). A fold is refined by the secant method (Illinois) on the tangent's speed
-//   component along the arc, each trial point corrected by Newton.
+//   Sacker), each read only where no multiplier is within multiplier_band of its switch. A
+//   fold is refined by the secant method (Illinois) on the tangent's speed component along the
+//   arc, each trial point corrected by Newton, and kept when the refined speed is an extremum
+//   (beyond both neighbours): a sign change of a near-zero tangent component that is noise on
+//   a near-vertical branch refines to a point between them and is dropped.
 // - Stops: the speed leaves [speed_min, speed_max], max_points, the step falls below step_min
 //   (the reason says what failed: derailment, no convergence), the orbit shrinks back onto the
 //   equilibrium (another Hopf point), or an interrupt. The points computed so far are kept.
@@ -46,6 +49,10 @@ struct ContinuationSettings {
   double speed_scale = 0.0;     // m/s counted as one unit of arclength (0: 1 % of the start)
   int direction = -1;           // from an orbit: sign of the first speed step
   bool refine_folds = true;
+  // Multipliers within this of +1, −1 or the unit circle are too close to call (their
+  // finite-difference error is ~1e-4): a bifurcation is reported when the test function's sign
+  // is clear again on the other side, and such points are marked marginal in the table.
+  double multiplier_band = 1e-3;
   const std::atomic<bool>* interrupt = nullptr;
 };
 

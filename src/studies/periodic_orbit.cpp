@@ -239,9 +239,12 @@ Vector ShootingSystem::jacobian(const Vector& z, const Section& sec, Matrix& H, 
   Vector fT(n_), u = Vector::Zero(m->num_inputs());
   Workspace ws = m->make_workspace();
   m->derivatives(T, xT, u, fT, ws);
-  const double dp = s_.parameter_step * std::max(std::abs(p), 1.0);
-  const auto mp = make_(p + dp);
-  const Vector dphi_dp = (flow(*mp, x0, T, s_).end_state - xT) / dp;
+  // Central, on a step of 1 % of the speed unit: the p column is small near a Hopf point
+  // (∝ the amplitude), so a tiny step would leave it to integration noise.
+  const double dp = s_.parameter_step * p_ref_;
+  const auto mp = make_(p + dp), mm = make_(p - dp);
+  const Vector dphi_dp =
+      (flow(*mp, x0, T, s_).end_state - flow(*mm, x0, T, s_).end_state) / (2 * dp);
 
   H.setZero(n_ + 1, n_ + 2);
   const Vector inv = scales_.cwiseInverse();

@@ -17,12 +17,13 @@
 // M = Π S_k Φ_k with S_k = I + (f⁺ − f⁻) nᵀ / (nᵀ f⁻) at each crossing. (vdsim's element laws
 // are continuous at their kinks, f⁺ = f⁻, so there S_k = I; tests/unit/test_periodic_orbit.cpp
 // checks a law with a jump in f, where S_k ≠ I, against the closed-form product.) ∂φ/∂T is
-// f(φ(T)) exactly; ∂φ/∂p is a forward difference over the model rebuilt at p + dp.
+// f(φ(T)) exactly; ∂φ/∂p is a central difference over the model rebuilt at p ± dp.
 // Central differences (the default): the integration error e of a run (rtol 1e-10, accumulated
-// over a period) puts about e / h on M, the truncation h²|φ'''|/6 is negligible at h = 1e-4
-// scales: multipliers to about 1e-5..1e-4. Forward differences (n instead of 2n runs) lose an
-// order where a perturbed run takes a different CVODE step sequence (measured: 1.7e-3 on the
-// normal form at h = 1e-5), which is why they are not the default.
+// over a period, measured ≈ 3e-8 scales on POLY552) puts about e / h on M, the truncation
+// h²|φ'''|/6 is about as large at h = 1e-3 scales: multipliers to about 1e-5..1e-4. Forward
+// differences (n instead of 2n runs) lose an order where a perturbed run takes a different CVODE
+// step sequence (measured: 1.7e-3 on the normal form at h = 1e-5), which is why they are not the
+// default.
 //
 // The equilibrium is x = 0 (the centred state on straight, perfect track), as for modes_at.
 #pragma once
@@ -38,10 +39,11 @@ namespace vdsim {
 struct ShootingSettings {
   double rtol = 1e-10;              // integrator relative tolerance for every flow evaluation
   double atol_factor = 1e-10;       // atol_i = atol_factor · scale_i
-  double fd_step = 1e-4;            // monodromy columns: h_j = fd_step · scale_j
+  double fd_step = 1e-3;            // monodromy columns: h_j = fd_step · scale_j
   bool central_differences = true;  // 2n integrations instead of n, error O(h²)
-  double parameter_step = 1e-6;     // ∂φ/∂p: dp = parameter_step · max(|p|, 1)
-  double tolerance = 1e-7;          // Newton: scaled max-norm of the update and of the residual
+  // ∂φ/∂p (central): dp = parameter_step · the continuation's speed unit (1 % of the speed)
+  double parameter_step = 1e-2;
+  double tolerance = 1e-7;  // Newton: scaled max-norm of the update and of the residual
   int max_iterations = 12;
   long max_steps = 500000;       // per flow evaluation
   int samples_per_period = 256;  // for the amplitudes
@@ -74,8 +76,9 @@ struct PeriodicOrbit {
   int trivial = -1;              // index of the trivial multiplier (eigenvector ∥ f(x0))
   double max_multiplier = 0.0;   // max |μ| over the non-trivial multipliers
   bool stable = false;           // max_multiplier < 1
-  int iterations = 0;            // Newton iterations it took
-  double residual = 0.0;         // scaled max-norm of φ(T) − x0 at the end
+  bool marginal = false;  // max_multiplier within the continuation's band of 1: too close to call
+  int iterations = 0;     // Newton iterations it took
+  double residual = 0.0;  // scaled max-norm of φ(T) − x0 at the end
 };
 
 // Floquet multipliers of M; the trivial one is that whose eigenvector is most nearly parallel
