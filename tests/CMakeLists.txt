@@ -87,3 +87,4 @@ vdsim_test(unit/test_ride_config vdsim_io_config)
 vdsim_test(unit/test_ride_table vdsim_io_hdf5)
 # Periodic orbits (issue 18): shooting, Floquet multipliers, continuation against closed forms
 vdsim_test(unit/test_periodic_orbit vdsim_studies)
+vdsim_test(regression/test_hunting_orbits vdsim_io_config vdsim_studies)

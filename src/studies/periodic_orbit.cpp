@@ -301,19 +301,30 @@ Correction ShootingSystem::correct(Vector z, const Section& sec, const Vector& c
       if (!dz.allFinite()) break;
       // A period that would turn negative, or a jump of hundreds of scales: not converging.
       if (dz.lpNorm<Eigen::Infinity>() > 1e3 || z[n_] + dz[n_] <= 0.05 * z[n_]) break;
-      // Backtracking: halve the update (up to 4 times) while the residual grows.
+      // Backtracking: halve the update (up to 6 times) while the residual grows or the trial
+      // flow fails (a full step along a weakly damped mode can throw a wheelset off the rail).
       const double f0 = full_norm(r, z);
-      Vector zt = z + dz, rt = residual(zt, sec);
-      for (int h = 0; h < 4 && full_norm(rt, zt) > f0 && f0 > 10 * s_.tolerance; ++h) {
+      auto trial = [&](const Vector& zt, Vector& rt) {
+        try {
+          rt = residual(zt, sec);
+          return full_norm(rt, zt);
+        } catch (const Error&) {
+          return double(INFINITY);
+        }
+      };
+      Vector zt = z + dz, rt;
+      double ft = trial(zt, rt);
+      for (int h = 0; h < 6 && (ft > f0 || !std::isfinite(ft)) && f0 > s_.tolerance; ++h) {
         dz *= 0.5;
         zt = z + dz;
-        rt = residual(zt, sec);
+        ft = trial(zt, rt);
       }
+      if (!std::isfinite(ft)) rt = residual(zt, sec);  // throws: the reason
       const double step = dz.lpNorm<Eigen::Infinity>();
       z = zt;
       r = rt;
       out.iterations = it;
-      if (step < s_.tolerance && r.lpNorm<Eigen::Infinity>() < 10 * s_.tolerance) {
+      if (step < s_.step_tolerance && r.lpNorm<Eigen::Infinity>() < s_.tolerance) {
         out.converged = true;
         break;
       }

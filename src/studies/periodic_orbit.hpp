@@ -43,8 +43,15 @@ struct ShootingSettings {
   bool central_differences = true;  // 2n integrations instead of n, error O(h²)
   // ∂φ/∂p (central): dp = parameter_step · the continuation's speed unit (1 % of the speed)
   double parameter_step = 1e-2;
-  double tolerance = 1e-7;  // Newton: scaled max-norm of the update and of the residual
-  int max_iterations = 12;
+  // Newton stops when the scaled max-norm of the residual φ(T) − x0 is below `tolerance` and
+  // that of the last update below `step_tolerance`. The update is looser: near a Hopf point
+  // the speed column of the Jacobian is proportional to the (small) amplitude, so the speed
+  // component of an update carries the integration noise divided by it.
+  double tolerance = 1e-7;
+  double step_tolerance = 1e-5;
+  // From a time-run guess Newton may first creep along a slow direction (the relative phase of
+  // two flanging wheelsets: multiplier ≈ 0.998) before it converges quadratically.
+  int max_iterations = 30;
   long max_steps = 500000;       // per flow evaluation
   int samples_per_period = 256;  // for the amplitudes
 };

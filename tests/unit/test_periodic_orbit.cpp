@@ -108,7 +108,15 @@ TEST(PeriodicOrbit, ContinuationFromTheHopfPointPassesTheFold) {
   // Every point against the closed form: the small (unstable) or large (stable) cycle.
   for (const auto& o : b.points) {
     const double mu = o.parameter - 1.0, r2 = o.x0.head<2>().squaredNorm();
-    EXPECT_NEAR(mu + r2 - r2 * r2, 0.0, 1e-7) << "at p = " << o.parameter;
+    // Newton leaves a residual ρ = |φ(T) − x0| < tolerance (max-norm: radially ≤ √2 ρ). A start
+    // δ off the cycle radius returns to δ·m after a period (m the radial multiplier), so
+    // δ = ρ / |1 − m|, and g = μ + r² − r⁴ at r* + δ is g'(r*) δ = (ln m / r*) δ (T = 1):
+    // |g| ≤ √2 ρ |ln m| / (r* |1 − m|), which tends to √2 ρ / r* at the fold (m → 1).
+    const double m = radial_multiplier(r2);
+    const double bound = std::abs(m - 1.0) > 1e-6 ? std::abs(std::log(m)) / std::abs(1.0 - m) : 1.0;
+    EXPECT_NEAR(mu + r2 - r2 * r2, 0.0,
+                1.01 * std::sqrt(2.0) * s.shooting.tolerance * bound / std::sqrt(r2))
+        << "at p = " << o.parameter;
     EXPECT_TRUE(test::close(o.period, 1.0, 1e-7));
     EXPECT_EQ(o.stable, r2 > 0.5) << "at p = " << o.parameter << ", r² = " << r2;
     // The radial multiplier: near the fold it is ≈ 1 and the trivial-multiplier choice is
