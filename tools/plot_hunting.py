@@ -99,6 +99,19 @@ def finite(x):
     return x is not None and math.isfinite(x)
 
 
+def vlin_from_notes(notes):
+    """The linear critical speed (m/s) from a table note "linear critical speed X m/s"."""
+    vlin = None
+    for n in notes:
+        m = re.search(r"linear critical speed\s+(\S+)\s*m/s", n)
+        if m:
+            try:
+                vlin = float(m.group(1))
+            except ValueError:
+                pass
+    return vlin
+
+
 class Input:
     """One hunting file: a sweep (bifurcation/ramp + onset tables) or a bisection result."""
 
@@ -156,13 +169,7 @@ class Input:
             else:
                 self.onset = "not classified in the file"
         else:  # no onset table: the note of the sweep table and vdsim's rule (classify_onset)
-            for n in t.notes:
-                m = re.search(r"linear critical speed\s+(\S+)\s*m/s", n)
-                if m:
-                    try:
-                        self.vlin = float(m.group(1))
-                    except ValueError:
-                        pass
+            self.vlin = vlin_from_notes(t.notes)
             self.lowest = float(self.speed[self.sustained].min()) if self.sustained.any() \
                 else math.inf
             if not math.isfinite(self.lowest):
@@ -186,14 +193,7 @@ class Input:
         self.channels = [c[len(PREFIX):] for c in t.columns if c.startswith(PREFIX)]
         self.units = {c: t.unit(PREFIX + c) or (amplitude_unit or "") for c in self.channels}
         self.unit_given = {c: bool(t.unit(PREFIX + c)) for c in self.channels}
-        self.vlin, self.lowest = None, math.inf
-        for n in t.notes:
-            m = re.search(r"linear critical speed\s+(\S+)\s*m/s", n)
-            if m:
-                try:
-                    self.vlin = float(m.group(1))
-                except ValueError:
-                    pass
+        self.vlin, self.lowest = vlin_from_notes(t.notes), math.inf
         if self.vlin is not None and not math.isfinite(self.vlin):
             self.vlin = None
         sp = next((o for o in tables if o is not t and all(o.has(c) for c in SPECIAL_COLUMNS)

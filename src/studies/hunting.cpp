@@ -16,24 +16,7 @@ class EnvelopeRecorder final : public Recorder {
  public:
   EnvelopeRecorder(const Model& m, const std::vector<std::string>& channels, double t_from,
                    double t_mid)
-      : t_from_(t_from), t_mid_(t_mid) {
-    for (const auto& c : channels) {
-      const long i = m.state_layout().find(c);
-      if (i >= 0) {
-        refs_.push_back({true, static_cast<int>(i)});
-        continue;
-      }
-      const long j = m.output_layout().find(c);
-      if (j < 0) {
-        std::vector<std::string> all = m.state_layout().names();
-        for (const auto& n : m.output_layout().names()) all.push_back(n);
-        std::string msg = "hunting study: no state or output named '" + c + "'";
-        const std::string near = closest_match(c, all);
-        if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-        throw Error(msg);
-      }
-      refs_.push_back({false, static_cast<int>(j)});
-    }
+      : refs_(resolve_channels(m, channels, "hunting study")), t_from_(t_from), t_mid_(t_mid) {
     amplitude.assign(refs_.size(), 0.0);
     early.assign(refs_.size(), 0.0);
     late.assign(refs_.size(), 0.0);
@@ -54,11 +37,7 @@ class EnvelopeRecorder final : public Recorder {
   RunSummary summary;
 
  private:
-  struct Ref {
-    bool state;
-    int index;
-  };
-  std::vector<Ref> refs_;
+  std::vector<ChannelRef> refs_;
   double t_from_, t_mid_;
 };
 
@@ -95,6 +74,29 @@ Vector initial_state(const Model& m, const HuntingSettings& s) {
 }
 
 }  // namespace
+
+std::vector<ChannelRef> resolve_channels(const Model& m, const std::vector<std::string>& channels,
+                                         const std::string& who) {
+  std::vector<ChannelRef> refs;
+  for (const auto& c : channels) {
+    const long i = m.state_layout().find(c);
+    if (i >= 0) {
+      refs.push_back({true, static_cast<int>(i)});
+      continue;
+    }
+    const long j = m.output_layout().find(c);
+    if (j < 0) {
+      std::vector<std::string> all = m.state_layout().names();
+      for (const auto& n : m.output_layout().names()) all.push_back(n);
+      std::string msg = who + ": no state or output named '" + c + "'";
+      const std::string near = closest_match(c, all);
+      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+      throw Error(msg);
+    }
+    refs.push_back({false, static_cast<int>(j)});
+  }
+  return refs;
+}
 
 std::vector<HuntingPoint> hunting_sweep(const ModelAtSpeed& make, const std::vector<double>& speeds,
                                         const HuntingSettings& s) {

@@ -23,6 +23,16 @@
 
 namespace vdsim {
 
+// A channel of a study: a state (index into x) or an output (index into y).
+struct ChannelRef {
+  bool state;
+  int index;
+};
+// Resolves state or output names; throws vdsim::Error "<who>: no state or output named 'c'"
+// (with the closest name) for an unknown one.
+std::vector<ChannelRef> resolve_channels(const Model& m, const std::vector<std::string>& channels,
+                                         const std::string& who);
+
 struct HuntingSettings {
   std::vector<std::string> channels = {"ws1.y", "ws2.y"};  // states or outputs
   double settle = 20.0;                                    // s at each speed before measuring

@@ -9,6 +9,7 @@
 #include "excitation/excitation.hpp"
 #include "integrators/cvode_integrator.hpp"
 #include "sim/simulation.hpp"
+#include "studies/hunting.hpp"
 #include "studies/orbit_internal.hpp"
 
 namespace vdsim {
@@ -25,33 +26,6 @@ CvodeOptions cvode_options(const ShootingSettings& s, double t_end) {
   // depend on where the amplitudes are sampled.
   o.stop_time = t_end;
   return o;
-}
-
-struct ChannelRef {
-  bool state;
-  int index;
-};
-
-std::vector<ChannelRef> resolve(const Model& m, const std::vector<std::string>& channels) {
-  std::vector<ChannelRef> refs;
-  for (const auto& c : channels) {
-    const long i = m.state_layout().find(c);
-    if (i >= 0) {
-      refs.push_back({true, static_cast<int>(i)});
-      continue;
-    }
-    const long j = m.output_layout().find(c);
-    if (j < 0) {
-      std::vector<std::string> all = m.state_layout().names();
-      for (const auto& n : m.output_layout().names()) all.push_back(n);
-      std::string msg = "periodic orbit: no state or output named '" + c + "'";
-      const std::string near = closest_match(c, all);
-      if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-      throw Error(msg);
-    }
-    refs.push_back({false, static_cast<int>(j)});
-  }
-  return refs;
 }
 
 // The model's system plus one extra event function x[i] (a Poincaré section), for the first
@@ -86,7 +60,7 @@ FlowResult flow(const Model& model, ConstVecRef x0, double T, const ShootingSett
   const Excitation straight(model.speed());
   ModelSystem system(model, straight);
   CvodeIntegrator integ(system, cvode_options(s, T));
-  const auto refs = resolve(model, channels);
+  const auto refs = resolve_channels(model, channels, "periodic orbit");
   FlowResult out;
   out.amplitude.assign(refs.size(), 0.0);
   Vector x = x0, y(model.num_outputs());

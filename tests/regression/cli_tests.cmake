@@ -568,3 +568,19 @@ vdsim_cli_test(cli.sweep_bogie_critical_speed RC 0
           -o ${cli_out}/sweep_bogie_critical_speed)
 vdsim_cli_test(cli.sweep_help RC 0 MATCH "--restart" "--max-cases" "--dry-run" "mpirun"
   COMMAND $<TARGET_FILE:vdsim> sweep --help)
+
+# Periodic-orbit continuation (issue 18): a few branch points off the Hopf point of POLY552
+# (the branch table, special points and orbit states in one CSV), and its plot.
+vdsim_cli_test(cli.hunting_continuation RC 0
+  MATCH "continuation from the Hopf point at 94.4[0-9]* ft/s" "hopf" "stop: reached max_points"
+  FILE ${cli_out}/continuation.csv
+  COMMAND $<TARGET_FILE:vdsim> hunting ${cfg}/weinstock/poly552_nonlinear.yaml --mode continuation
+          --speeds "90:100:5 ft/s" --max-points 6 --csv ${cli_out}/continuation.csv --force)
+set_tests_properties(cli.hunting_continuation PROPERTIES FIXTURES_SETUP continuation_csv)
+if(VDSIM_PYTHON)
+  vdsim_cli_test(cli.plot_hunting_continuation RC 0 MATCH "wrote .*continuation.png"
+    FILE ${cli_out}/continuation.png
+    COMMAND ${VDSIM_PYTHON} ${PROJECT_SOURCE_DIR}/tools/plot_hunting.py
+            ${cli_out}/continuation.csv --speed-unit ft/s -o ${cli_out}/continuation.png)
+  set_tests_properties(cli.plot_hunting_continuation PROPERTIES FIXTURES_REQUIRED continuation_csv)
+endif()
