@@ -1,4 +1,6 @@
-# Studies that run the time integrator many times (hunting: bifurcation, ramp, bisection), and
-# the linear studies of the CLI and the Python module (modes, critical speed, FRF tables).
-add_library(vdsim_studies hunting.cpp hunting_study.cpp sweep.cpp linear_studies.cpp)
+# Studies that run the time integrator many times (hunting: bifurcation, ramp, bisection; the
+# periodic-orbit branch by shooting and continuation), and the linear studies of the CLI and the
+# Python module (modes, critical speed, FRF tables).
+add_library(vdsim_studies hunting.cpp hunting_study.cpp sweep.cpp linear_studies.cpp
+                          periodic_orbit.cpp orbit_continuation.cpp)
 target_link_libraries(vdsim_studies PUBLIC vdsim_sim vdsim_analysis PRIVATE vdsim_rail fmt::fmt)

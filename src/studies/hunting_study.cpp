@@ -11,6 +11,30 @@
 
 namespace vdsim {
 
+Vector hunting_start_state(const Model& m, Vector state, const HuntingStudyOptions& o) {
+  // The disturbance: the config's initial state if it has one, else `disturbance` on a state.
+  if (state.size() == 0) state = Vector::Zero(m.num_states());
+  if (state.cwiseAbs().maxCoeff() == 0.0) {
+    const std::string name =
+        o.disturbed_state.empty() ? m.state_layout()[0].name : o.disturbed_state;
+    const std::size_t i = m.state_layout().index(name);
+    state[static_cast<Eigen::Index>(i)] = convert(o.disturbance, m.state_layout()[i].unit);
+  }
+  return state;
+}
+
+HuntingStudy hunting_reference(const ModelAtSpeed& make, const std::vector<double>& speeds) {
+  HuntingStudy h;
+  h.linear_critical_speed = linear_critical_speed(make, speeds.front(), speeds.back(), 200, 1e-6);
+  // A branch followed down from the top speed meets the linear theory where the instability
+  // that reaches the top speed sets in; below it there may be a window that closes again (a body
+  // mode near a characteristic speed), which says nothing about this branch.
+  h.onset_below_top = instability_onset_below(make, speeds.front(), speeds.back(), 200, 1e-6);
+  h.reference_speed =
+      std::isfinite(h.onset_below_top) ? h.onset_below_top : h.linear_critical_speed;
+  return h;
+}
+
 HuntingStudy hunting_study(const Model& m, const ModelAtSpeed& make,
                            const std::vector<double>& speeds, HuntingSettings s,
                            const HuntingStudyOptions& o) {
@@ -20,24 +44,9 @@ HuntingStudy hunting_study(const Model& m, const ModelAtSpeed& make,
     throw InputError({{"hunting", 0, 0, "mode",
                        "'" + o.mode + "': expected bifurcation, ramp-down, ramp-up or bisection"}});
   if (speeds.size() < 2) throw Error("hunting: give at least two speeds (a range)");
-  // The disturbance: the config's initial state if it has one, else `disturbance` on a state.
-  if (s.initial_state.size() == 0) s.initial_state = Vector::Zero(m.num_states());
-  if (s.initial_state.cwiseAbs().maxCoeff() == 0.0) {
-    const std::string state =
-        o.disturbed_state.empty() ? m.state_layout()[0].name : o.disturbed_state;
-    const std::size_t i = m.state_layout().index(state);
-    s.initial_state[static_cast<Eigen::Index>(i)] =
-        convert(o.disturbance, m.state_layout()[i].unit);
-  }
-  HuntingStudy h;
-  h.linear_critical_speed = linear_critical_speed(make, speeds.front(), speeds.back(), 200, 1e-6);
-  // A branch followed down from the top speed meets the linear theory where the instability
-  // that reaches the top speed sets in; below it there may be a window that closes again (a body
-  // mode near a characteristic speed), which says nothing about this branch.
-  h.onset_below_top = instability_onset_below(make, speeds.front(), speeds.back(), 200, 1e-6);
-  const double vref =
-      std::isfinite(h.onset_below_top) ? h.onset_below_top : h.linear_critical_speed;
-  h.reference_speed = vref;
+  s.initial_state = hunting_start_state(m, s.initial_state, o);
+  HuntingStudy h = hunting_reference(make, speeds);
+  const double vref = h.reference_speed;
   if (o.mode == "bisection") {
     const NonlinearCriticalSpeed nc =
         nonlinear_critical_speed(make, speeds.front(), speeds.back(), s, 1e-3);

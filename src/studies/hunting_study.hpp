@@ -32,6 +32,14 @@ struct HuntingStudy {
   std::vector<std::string> names;      // … under these names
 };
 
+// The start state of every mode: `state` (the config's) if it is not all zero, else
+// `o.disturbance` on `o.disturbed_state`. Throws InputError for an unknown state.
+Vector hunting_start_state(const Model& model, Vector state, const HuntingStudyOptions& o);
+
+// The linear reference of a study over `speeds` (ascending, m/s): fills linear_critical_speed,
+// onset_below_top and reference_speed only.
+HuntingStudy hunting_reference(const ModelAtSpeed& make, const std::vector<double>& speeds);
+
 // `speeds`: ascending, m/s (bisection: the bracket is front … back). `s.initial_state` is the
 // config's; `s.channels`, settle, measure … as the user set them. Throws InputError for an
 // unknown mode or disturbed state.
