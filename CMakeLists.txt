@@ -54,7 +54,7 @@ add_subdirectory(models/road)       # core + elements
 add_subdirectory(src/excitation)    # core
 add_subdirectory(integrators)       # core + SUNDIALS
 add_subdirectory(src/sim)           # core + integrators + excitation
-add_subdirectory(src/analysis)      # core
+add_subdirectory(src/analysis)      # core + excitation
 add_subdirectory(src/studies)       # sim + analysis
 add_subdirectory(src/io)            # everything above + yaml-cpp + HDF5
 add_subdirectory(src/cli)           # the vdsim command

@@ -15,8 +15,9 @@ target_link_libraries(vdsim_test_support INTERFACE GTest::gtest GTest::gtest_mai
 function(vdsim_test path)
   get_filename_component(name ${path} NAME)
   get_filename_component(folder ${path} DIRECTORY)
+  # A test listed here whose file is missing is a configuration error, not a skipped test.
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${path}.cpp)
-    return()
+    message(FATAL_ERROR "vdsim_test(${path}): no file tests/${path}.cpp")
   endif()
   add_executable(${name} ${path}.cpp)
   target_link_libraries(${name} PRIVATE vdsim_test_support ${ARGN})

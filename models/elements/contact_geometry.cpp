@@ -46,20 +46,14 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "models/elements/contact.hpp"
 
 namespace vdsim::elements {
 namespace {
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 void require(bool ok, const std::string& who, const std::string& what, double v) {
-  if (!ok) throw Error(who + ": " + what + ", got " + number(v) + ".");
+  if (!ok) throw Error(who + ": " + what + ", got " + format_number(v) + ".");
 }
 
 // ---- Monotone piecewise-cubic Hermite interpolation (Fritsch & Butland 1984; Moler's pchip) ---
@@ -196,9 +190,9 @@ WheelsetContact ConicalGeometry::at(double u, double axle_load) const {
 }
 
 std::string ConicalGeometry::describe() const {
-  std::string s = "conical wheels on knife-edge rails, conicity " + number(alpha_) +
-                  ", l = " + number(l_) + " m, ";
-  s += kg_ > 0.0 ? "gravitational stiffness " + number(kg_) + " N/m"
+  std::string s = "conical wheels on knife-edge rails, conicity " + format_number(alpha_) +
+                  ", l = " + format_number(l_) + " m, ";
+  s += kg_ > 0.0 ? "gravitational stiffness " + format_number(kg_) + " N/m"
                  : "gravitational stiffness 2αW/l (Weinstock 3-8)";
   return s;
 }
@@ -269,25 +263,26 @@ double PolynomialProfileGeometry::contact_offset(double u, double axle_load) con
     const double h = 4.0 * ktg_ * (d - d0_) + W * (S(d, u) - s0);
     const double hd = 4.0 * ktg_ + W * S_d(d, u);
     if (!(hd > 0.0))
-      throw RecoverableError("PolynomialProfileGeometry: the gauge stiffness " + number(ktg_) +
-                             " N/m is too soft for the profile's curvature at u = " + number(u) +
-                             " m (no stable gauge spread).");
+      throw RecoverableError(
+          "PolynomialProfileGeometry: the gauge stiffness " + format_number(ktg_) +
+          " N/m is too soft for the profile's curvature at u = " + format_number(u) +
+          " m (no stable gauge spread).");
     const double step = h / hd;
     d -= step;
     if (!integer_n && !(d - std::abs(u) >= 0.0))
       throw RecoverableError("PolynomialProfileGeometry: with gauge spreading the contact at u = " +
-                             number(u) + " m leaves the profile (δ0 − |u| < 0).");
+                             format_number(u) + " m leaves the profile (δ0 − |u| < 0).");
     if (std::abs(step) <= 1e-15 * d0_ + 1e-300) return d;
   }
-  throw RecoverableError(
-      "PolynomialProfileGeometry: gauge spreading did not converge at u = " + number(u) + " m.");
+  throw RecoverableError("PolynomialProfileGeometry: gauge spreading did not converge at u = " +
+                         format_number(u) + " m.");
 }
 
 WheelsetContact PolynomialProfileGeometry::at(double u, double axle_load) const {
   if (!(u >= u_min() && u <= u_max()))
-    throw RecoverableError("PolynomialProfileGeometry: u = " + number(u) +
-                           " m is outside the profile's range [" + number(u_min()) + ", " +
-                           number(u_max()) + "] m (|u| <= delta0 for a non-integer n).");
+    throw RecoverableError("PolynomialProfileGeometry: u = " + format_number(u) +
+                           " m is outside the profile's range [" + format_number(u_min()) + ", " +
+                           format_number(u_max()) + "] m (|u| <= delta0 for a non-integer n).");
   const Profile p{a1_, aN_, n_};
   const double d = contact_offset(u, axle_load);
   const double vl = d + u, vr = d - u;
@@ -317,10 +312,10 @@ WheelsetContact PolynomialProfileGeometry::at(double u, double axle_load) const 
 }
 
 std::string PolynomialProfileGeometry::describe() const {
-  return "Weinstock polynomial profile g(v) = " + number(a1_) + " v + " + number(aN_) + " v^" +
-         number(n_) + ", delta0 = " + number(d0_) + " m, l = " + number(l_) +
-         " m, r0 = " + number(r0_) + " m" +
-         (ktg_ > 0.0 ? ", gauge stiffness " + number(ktg_) + " N/m" : std::string());
+  return "Weinstock polynomial profile g(v) = " + format_number(a1_) + " v + " +
+         format_number(aN_) + " v^" + format_number(n_) + ", delta0 = " + format_number(d0_) +
+         " m, l = " + format_number(l_) + " m, r0 = " + format_number(r0_) + " m" +
+         (ktg_ > 0.0 ? ", gauge stiffness " + format_number(ktg_) + " N/m" : std::string());
 }
 
 // ---- TabulatedGeometry --------------------------------------------------------------------
@@ -332,15 +327,15 @@ TabulatedGeometry::TabulatedGeometry(ContactTable table) : t_(std::move(table)) 
   const std::size_t n = u.size();
   if (n < 2) throw Error(who + ": needs at least 2 rows, got " + std::to_string(n) + ".");
   auto row = [&](std::size_t i) {
-    return "row " + std::to_string(i + 1) + " (u = " + number(u[i]) + " m)";
+    return "row " + std::to_string(i + 1) + " (u = " + format_number(u[i]) + " m)";
   };
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(u[i]))
-      throw Error(who + ": u at row " + std::to_string(i + 1) + " is not finite (" + number(u[i]) +
-                  ").");
+      throw Error(who + ": u at row " + std::to_string(i + 1) + " is not finite (" +
+                  format_number(u[i]) + ").");
     if (i > 0 && !(u[i] > u[i - 1]))
       throw Error(who + ": u must increase from row to row, but " + row(i) +
-                  " does not exceed row " + std::to_string(i) + " (u = " + number(u[i - 1]) +
+                  " does not exceed row " + std::to_string(i) + " (u = " + format_number(u[i - 1]) +
                   " m).");
   }
   auto check = [&](const std::vector<double>& c, const char* name, bool optional) {
@@ -350,7 +345,8 @@ TabulatedGeometry::TabulatedGeometry(ContactTable table) : t_(std::move(table)) 
                   std::to_string(n) + " rows of u.");
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(c[i]))
-        throw Error(who + ": " + name + " at " + row(i) + " is not finite (" + number(c[i]) + ").");
+        throw Error(who + ": " + name + " at " + row(i) + " is not finite (" + format_number(c[i]) +
+                    ").");
   };
   check(t_.delta_r_left, "delta_r_left", false);
   check(t_.delta_r_right, "delta_r_right", false);
@@ -399,7 +395,8 @@ TabulatedGeometry::TabulatedGeometry(ContactTable table) : t_(std::move(table)) 
         throw Error(who +
                     ": contact positions must be positive distances from the wheelset "
                     "centre, got " +
-                    number(bl) + " m (left) and " + number(br) + " m (right) at " + row(i) + ".");
+                    format_number(bl) + " m (left) and " + format_number(br) + " m (right) at " +
+                    row(i) + ".");
       if (!(rl > 0.0) || !(rr > 0.0))
         throw Error(who + ": rolling radius r0 + delta_r is not positive at " + row(i) + ".");
       const double phi = t_.roll[i];
@@ -409,7 +406,7 @@ TabulatedGeometry::TabulatedGeometry(ContactTable table) : t_(std::move(table)) 
       // wheelset could roll without lifting its centre; no quasi-static geometry there.
       if (!(den > 1e-3 * (bl + br)))
         throw Error(who + ": the roll kinematics are singular at " + row(i) +
-                    " (b_L + b_R − r_L tan(γ_L + φ) − r_R tan(γ_R − φ) = " + number(den) +
+                    " (b_L + b_R − r_L tan(γ_L + φ) − r_R tan(γ_R − φ) = " + format_number(den) +
                     " m); check the contact angles and positions.");
       const double dphi = (tl + tr) / den;
       force_per_load_[i] = -(br * tl * (1.0 + rl * dphi) - bl * tr * (1.0 + rr * dphi)) / (bl + br);
@@ -447,9 +444,9 @@ namespace {
 std::size_t interval(const ContactTable& t, double x) {
   const auto& u = t.u;
   if (!(x >= u.front() && x <= u.back()))
-    throw RecoverableError("contact table '" + t.origin + "': u = " + number(x) +
-                           " m is outside the table's range [" + number(u.front()) + ", " +
-                           number(u.back()) + "] m (derailment, or a step that overshot).");
+    throw RecoverableError("contact table '" + t.origin + "': u = " + format_number(x) +
+                           " m is outside the table's range [" + format_number(u.front()) + ", " +
+                           format_number(u.back()) + "] m (derailment, or a step that overshot).");
   const auto it = std::upper_bound(u.begin(), u.end(), x);
   const std::size_t i = static_cast<std::size_t>(it - u.begin());
   return std::min(i == 0 ? 0 : i - 1, u.size() - 2);
@@ -495,7 +492,7 @@ std::pair<WheelContactPatch, WheelContactPatch> TabulatedGeometry::contact_patch
 
 std::string TabulatedGeometry::describe() const {
   return "contact table '" + t_.origin + "': " + std::to_string(t_.u.size()) + " rows, u from " +
-         number(t_.u.front() * 1e3) + " to " + number(t_.u.back() * 1e3) + " mm, " +
+         format_number(t_.u.front() * 1e3) + " to " + format_number(t_.u.back() * 1e3) + " mm, " +
          (t_.contact_position_left.empty()
               ? "gravitational force from the knife-edge potential (Weinstock 3-1/3-3)"
               : "gravitational force from the rigid-contact roll kinematics") +

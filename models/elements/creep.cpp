@@ -10,23 +10,17 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim::elements {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 void require_friction(const char* law, double mu) {
   if (!(mu > 0.0) || !std::isfinite(mu))
     throw Error(std::string(law) + ": friction_coefficient (mu) must be a positive number, got " +
-                number(mu) + ".");
+                format_number(mu) + ".");
 }
 
 CreepForces scaled(double k, double fx, double fy, double mz) {
@@ -169,7 +163,7 @@ JohnsonVermeulenCreep::JohnsonVermeulenCreep(double friction_coefficient, double
     throw Error(
         "JohnsonVermeulenCreep: load_oscillation (a, the oscillating part of the normal load "
         "over its mean) must be in [0, 1), got " +
-        number(a_) + ".");
+        format_number(a_) + ".");
   if (a_ == 0.0) return;  // plain law; the members keep the a = 0 values
   // ū(φ) = Σ_j κ_j φ^j with κ_j = −3 (−1)^j binom(1/3, j) <n^{1/3 − j}> (Taylor expansion of
   // M(1 − φ) in φ): κ1 = <n^{-2/3}>, κ2 = <n^{-5/3}>/3, κ3 = 5<n^{-8/3}>/27, κ4 = 10<n^{-11/3}>/81
@@ -198,8 +192,8 @@ CreepForces JohnsonVermeulenCreep::forces(const Creepages& xi, double normal_loa
 }
 
 std::string JohnsonVermeulenCreep::describe() const {
-  std::string s = "Johnson-Vermeulen (mu = " + number(mu_);
-  if (a_ > 0.0) s += ", normal-load oscillation a = " + number(a_);
+  std::string s = "Johnson-Vermeulen (mu = " + format_number(mu_);
+  if (a_ > 0.0) s += ", normal-load oscillation a = " + format_number(a_);
   return s + ")";
 }
 
@@ -220,7 +214,7 @@ CreepForces ShenHedrickElkinsCreep::forces(const Creepages& xi, double normal_lo
 }
 
 std::string ShenHedrickElkinsCreep::describe() const {
-  return "Shen-Hedrick-Elkins (mu = " + number(mu_) + ")";
+  return "Shen-Hedrick-Elkins (mu = " + format_number(mu_) + ")";
 }
 
 // ---- Polach ----------------------------------------------------------------------------------
@@ -229,9 +223,9 @@ PolachCreep::PolachCreep(double friction_coefficient, double k_adhesion, double 
     : mu_(friction_coefficient), kA_(k_adhesion), kS_(k_slip) {
   require_friction("PolachCreep", mu_);
   if (!(kA_ > 0.0 && kA_ <= 1.0))
-    throw Error("PolachCreep: k_adhesion (kA) must be in (0, 1], got " + number(kA_) + ".");
+    throw Error("PolachCreep: k_adhesion (kA) must be in (0, 1], got " + format_number(kA_) + ".");
   if (!(kS_ > 0.0 && kS_ <= 1.0))
-    throw Error("PolachCreep: k_slip (kS) must be in (0, 1], got " + number(kS_) + ".");
+    throw Error("PolachCreep: k_slip (kS) must be in (0, 1], got " + format_number(kS_) + ".");
 }
 
 CreepForces PolachCreep::forces(const Creepages& xi, double normal_load,
@@ -252,8 +246,9 @@ CreepForces PolachCreep::forces(const Creepages& xi, double normal_load,
 }
 
 std::string PolachCreep::describe() const {
-  std::string s = "Polach (mu = " + number(mu_);
-  if (kA_ != 1.0 || kS_ != 1.0) s += ", kA = " + number(kA_) + ", kS = " + number(kS_);
+  std::string s = "Polach (mu = " + format_number(mu_);
+  if (kA_ != 1.0 || kS_ != 1.0)
+    s += ", kA = " + format_number(kA_) + ", kS = " + format_number(kS_);
   return s + ")";
 }
 

@@ -10,28 +10,21 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "models/elements/contact.hpp"
 
 namespace vdsim::elements {
-namespace {
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 // ---- DeadBandSpring -------------------------------------------------------------------------
 
 DeadBandSpring::DeadBandSpring(double stiffness, double gap) : k_(stiffness), gap_(gap) {
   if (!(k_ >= 0.0) || !std::isfinite(k_))
-    throw Error("DeadBandSpring: stiffness must be zero or positive (N/m), got " + number(k_) +
-                ".");
+    throw Error("DeadBandSpring: stiffness must be zero or positive (N/m), got " +
+                format_number(k_) + ".");
   if (!(gap_ >= 0.0) || !std::isfinite(gap_))
-    throw Error("DeadBandSpring: gap must be zero or positive (m), got " + number(gap_) + ".");
+    throw Error("DeadBandSpring: gap must be zero or positive (m), got " + format_number(gap_) +
+                ".");
 }
 
 // Cooperrider's flange spring: F = −k (d ∓ gap) outside ±gap, zero inside. Written with
@@ -63,19 +56,19 @@ TabulatedStop::TabulatedStop(std::vector<double> displacement, std::vector<doubl
     if (!std::isfinite(d_[i]) || d_[i] < 0.0)
       throw Error(who + ": displacement at " + row +
                   " must be a finite |d| >= 0 (m; the curve is mirrored for d < 0), got " +
-                  number(d_[i]) + ".");
+                  format_number(d_[i]) + ".");
     if (!std::isfinite(f_[i]) || f_[i] < 0.0)
       throw Error(who + ": force at " + row +
                   " must be a finite magnitude >= 0 (N; the sign is applied as restoring), got " +
-                  number(f_[i]) + ".");
+                  format_number(f_[i]) + ".");
     if (i > 0 && !(d_[i] > d_[i - 1]))
-      throw Error(who + ": displacements must increase, but " + row + " (" + number(d_[i]) +
-                  " m) does not exceed point " + std::to_string(i) + " (" + number(d_[i - 1]) +
-                  " m).");
+      throw Error(who + ": displacements must increase, but " + row + " (" + format_number(d_[i]) +
+                  " m) does not exceed point " + std::to_string(i) + " (" +
+                  format_number(d_[i - 1]) + " m).");
   }
   if (d_[0] == 0.0 && f_[0] != 0.0)
     throw Error(who + ": the force at d = 0 must be 0 (an odd curve cannot jump at 0), got " +
-                number(f_[0]) + " N.");
+                format_number(f_[0]) + " N.");
 }
 
 // Magnitude for |d| on segment k (0: from the origin to the first point), with its slope.
@@ -122,11 +115,11 @@ double TabulatedStop::gap() const {
 double nadal_limit(double flange_angle, double friction_coefficient) {
   constexpr double kHalfPi = std::numbers::pi / 2.0;
   if (!(flange_angle > 0.0 && flange_angle < kHalfPi))
-    throw Error("nadal_limit: flange_angle must be in (0, pi/2) rad, got " + number(flange_angle) +
-                ".");
+    throw Error("nadal_limit: flange_angle must be in (0, pi/2) rad, got " +
+                format_number(flange_angle) + ".");
   if (!(friction_coefficient >= 0.0) || !std::isfinite(friction_coefficient))
     throw Error("nadal_limit: friction_coefficient must be zero or positive, got " +
-                number(friction_coefficient) + ".");
+                format_number(friction_coefficient) + ".");
   return std::tan(flange_angle - std::atan(friction_coefficient));
 }
 

@@ -10,19 +10,11 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "models/elements/contact.hpp"
 
 namespace vdsim::elements {
-namespace {
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 RegularisedFriction::RegularisedFriction(double force, double velocity_width)
     : F0_(force), v0_(velocity_width) {
@@ -30,10 +22,10 @@ RegularisedFriction::RegularisedFriction(double force, double velocity_width)
     throw Error(
         "RegularisedFriction: force (the Coulomb level F0) must be zero or positive (N), "
         "got " +
-        number(F0_) + ".");
+        format_number(F0_) + ".");
   if (!(v0_ > 0.0) || !std::isfinite(v0_))
     throw Error("RegularisedFriction: velocity_width (v0) must be a positive number (m/s), got " +
-                number(v0_) + ".");
+                format_number(v0_) + ".");
 }
 
 double RegularisedFriction::force(double v) const {

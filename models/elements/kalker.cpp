@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "models/elements/creep.hpp"
 
 namespace vdsim::elements {
@@ -79,28 +80,21 @@ double in_nu(const double (&c)[3], double nu) {
   return 1.0 / inv;
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
 KalkerCoefficients kalker_coefficients(double a_over_b, double poisson_ratio) {
   if (!(a_over_b > 0.0) || !std::isfinite(a_over_b))
     throw Error("kalker_coefficients: the semi-axis ratio a/b must be a positive number, got " +
-                number(a_over_b) + ".");
+                format_number(a_over_b) + ".");
   if (!(poisson_ratio >= 0.0 && poisson_ratio <= 0.5))
     throw Error("kalker_coefficients: the Poisson ratio nu must be in [0, 0.5], got " +
-                number(poisson_ratio) + ".");
+                format_number(poisson_ratio) + ".");
   const bool wide = a_over_b <= 1.0;  // a/b = 1 uses the first table; both rows g = 1 agree
   const double g = wide ? a_over_b : 1.0 / a_over_b;
   if (g < kMinG)
-    throw Error("kalker_coefficients: the semi-axis ratio a/b = " + number(a_over_b) +
+    throw Error("kalker_coefficients: the semi-axis ratio a/b = " + format_number(a_over_b) +
                 " is outside the range of Kalker's table (0.1 <= a/b <= 10, extended to " +
-                number(kMinG) + " <= a/b <= " + number(1.0 / kMinG) + ").");
+                format_number(kMinG) + " <= a/b <= " + format_number(1.0 / kMinG) + ").");
   const Table& table = wide ? kTableAOverB : kTableBOverA;
 
   // Bracketing rows i, i+1 with kG[i] <= g <= kG[i+1]; below 0.1 the first interval is
@@ -122,13 +116,13 @@ CreepCoefficients kalker_linear_coefficients(double a, double b, double shear_mo
                                              double poisson_ratio) {
   if (!(a > 0.0) || !std::isfinite(a))
     throw Error("kalker_linear_coefficients: the semi-axis a must be a positive length (m), got " +
-                number(a) + ".");
+                format_number(a) + ".");
   if (!(b > 0.0) || !std::isfinite(b))
     throw Error("kalker_linear_coefficients: the semi-axis b must be a positive length (m), got " +
-                number(b) + ".");
+                format_number(b) + ".");
   if (!(shear_modulus > 0.0) || !std::isfinite(shear_modulus))
     throw Error("kalker_linear_coefficients: the shear modulus G must be positive (Pa), got " +
-                number(shear_modulus) + ".");
+                format_number(shear_modulus) + ".");
   const KalkerCoefficients c = kalker_coefficients(a / b, poisson_ratio);
   const double ab = a * b;  // m^2
   CreepCoefficients f;

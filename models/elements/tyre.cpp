@@ -7,31 +7,23 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim::elements {
-namespace {
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 PointContactTyre::PointContactTyre(double stiffness, double damping, double static_load,
                                    bool lift_off)
     : k_(stiffness), c_(damping), W_(static_load), lift_off_(lift_off) {
   if (!(k_ > 0.0) || !std::isfinite(k_))
-    throw Error("PointContactTyre: stiffness must be a positive number (N/m), got " + number(k_) +
-                ".");
+    throw Error("PointContactTyre: stiffness must be a positive number (N/m), got " +
+                format_number(k_) + ".");
   if (!(c_ >= 0.0) || !std::isfinite(c_))
-    throw Error("PointContactTyre: damping must be zero or positive (N s/m), got " + number(c_) +
-                ".");
+    throw Error("PointContactTyre: damping must be zero or positive (N s/m), got " +
+                format_number(c_) + ".");
   if (!(W_ >= 0.0) || !std::isfinite(W_))
     throw Error("PointContactTyre: static_load must be zero or positive (N, compression), got " +
-                number(W_) + ".");
+                format_number(W_) + ".");
 }
 
 double PointContactTyre::contact_function(double compression, double compression_rate) const {

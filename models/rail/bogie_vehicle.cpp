@@ -14,10 +14,6 @@ namespace {
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // see wheelset.cpp
 constexpr double kGravity = 9.80665;                           // m/s², standard gravity
 
-void require_finite(std::vector<ParameterIssue>& out, const char* key, double v) {
-  if (!std::isfinite(v)) out.push_back({key, "must be a finite number (m)"});
-}
-
 }  // namespace
 
 std::vector<ParameterIssue> BogieVehicleParameters::validate() const {
@@ -61,10 +57,10 @@ std::vector<ParameterIssue> BogieVehicleParameters::validate() const {
        << bogie_centre_semi_distance;
     out.push_back({"bogie_centre_semi_distance", os.str()});
   }
-  require_finite(out, "body_cg_height", body_cg_height);
-  require_finite(out, "secondary_height", secondary_height);
-  require_finite(out, "bogie_cg_height", bogie_cg_height);
-  require_finite(out, "floor_height", floor_height);
+  require_finite(out, "body_cg_height", body_cg_height, "m");
+  require_finite(out, "secondary_height", secondary_height, "m");
+  require_finite(out, "bogie_cg_height", bogie_cg_height, "m");
+  require_finite(out, "floor_height", floor_height, "m");
   require_non_negative(out, "conicity", conicity, "dimensionless");
   require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
   require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/parameter_checks.hpp"
+#include "models/rail/hunting_estimates.hpp"
 
 namespace vdsim::rail {
 
@@ -16,7 +17,7 @@ std::vector<ParameterIssue> TwoAxleVehicleParameters::validate() const {
   require_positive(out, "conicity", conicity, "dimensionless");
   require_positive(out, "spring_half_spacing", spring_half_spacing, "m");
   require_positive(out, "wheelset_yaw_inertia", wheelset_yaw_inertia, "kg*m^2");
-  if (!std::isfinite(body_cg_height)) out.push_back({"body_cg_height", "must be finite (m)"});
+  require_finite(out, "body_cg_height", body_cg_height, "m");
   require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");
   require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
   require_positive(out, "semi_wheelbase_factor", semi_wheelbase_factor, "dimensionless");
@@ -251,6 +252,19 @@ void TwoAxleVehicle::do_event_functions(double, ConstVecRef x, ConstVecRef u, Ve
       g[j++] = d[k] + gap;
     }
   }
+}
+
+CriticalSpeedEstimates TwoAxleVehicle::do_critical_speed_estimates() const {
+  const WheelsetHuntingEstimate e = wheelset_hunting_estimate(p_);
+  CriticalSpeedEstimates out;
+  out.title =
+      "Wheelset (kinematic) hunting with the body held fixed, ω_y² = (Ky/2 + kg)/m "
+      "(Weinstock §2.6)";
+  out.estimates = {{"eq_2_96_printed", "eq. 2-96 as printed            ", e.eq_2_96_printed},
+                   {"eq_2_96_corrected", "eq. 2-96 corrected (ω_L² + ω_T²)", e.eq_2_96_corrected},
+                   {"eq_2_97", "eq. 2-97 (A term neglected)     ", e.eq_2_97},
+                   {"routh_hurwitz_2_94", "exact Routh–Hurwitz of 2-94     ", e.routh_hurwitz}};
+  return out;
 }
 
 }  // namespace vdsim::rail

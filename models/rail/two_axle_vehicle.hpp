@@ -94,6 +94,8 @@ class TwoAxleVehicle final : public Model {
   void do_derivatives(double t, ConstVecRef x, ConstVecRef u, VecRef xdot,
                       Workspace& ws) const override;
   void do_outputs(double t, ConstVecRef x, ConstVecRef u, VecRef y, Workspace& ws) const override;
+  // The wheelset (kinematic) hunting estimates of hunting_estimates.hpp.
+  CriticalSpeedEstimates do_critical_speed_estimates() const override;
 
  private:
   void do_event_functions(double t, ConstVecRef x, ConstVecRef u, VecRef g,

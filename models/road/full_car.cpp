@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/parameter_checks.hpp"
 
 namespace vdsim::road {
@@ -14,13 +15,6 @@ using P = FullCarParameters;
 constexpr int n = FullCar::n_q;
 constexpr int nr = FullCar::num_axles;
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // 1 mm, 1 mrad, 1 cm/s scales
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 // A spring k (and damper c) whose extension is g·q − r_j (j < 0: no input): adds k g gᵀ to K,
 // c g gᵀ to C and k g, c g to column j of Kr, Cr (the generalised force of the element is
@@ -52,8 +46,8 @@ std::vector<ParameterIssue> FullCarParameters::validate() const {
   // l >= L would put a truck's axles at or beyond the other truck's centre.
   if (wheel_base > 0 && truck_centre_distance > 0 && !(wheel_base < truck_centre_distance))
     out.push_back({"wheel_base", "must be smaller than truck_centre_distance (" +
-                                     number(truck_centre_distance) + " m), got " +
-                                     number(wheel_base) + " m"});
+                                     format_number(truck_centre_distance) + " m), got " +
+                                     format_number(wheel_base) + " m"});
   std::set<std::string> names;
   for (std::size_t i = 0; i < floor_points.size(); ++i) {
     const std::string key = "floor_points[" + std::to_string(i) + "]";
@@ -68,7 +62,7 @@ std::vector<ParameterIssue> FullCarParameters::validate() const {
         out.push_back({key + ".name", "'" + fp.name + "' is taken by the model's own outputs"});
     if (!std::isfinite(fp.ahead_of_centre))
       out.push_back({key + ".ahead_of_centre",
-                     "must be a finite distance (m), got " + number(fp.ahead_of_centre)});
+                     "must be a finite distance (m), got " + format_number(fp.ahead_of_centre)});
   }
   return out;
 }
@@ -217,9 +211,10 @@ FullCar::FullCar(const FullCarParameters& p, double speed) : Model("full_car", s
   }
   for (const FloorPoint& fp : p_.floor_points) {
     auto [ox, ou] = accel_at(fp.ahead_of_centre);
-    add_out(fp.name + ".accel_z", "m/s^2", 1e-2,
-            "floor acceleration " + number(fp.ahead_of_centre) + " m ahead of the body centre", ox,
-            ou);
+    add_out(
+        fp.name + ".accel_z", "m/s^2", 1e-2,
+        "floor acceleration " + format_number(fp.ahead_of_centre) + " m ahead of the body centre",
+        ox, ou);
   }
   for (int t = 0; t < 2; ++t)
     add_out("truck" + std::to_string(t + 1) + ".accel_z", "m/s^2", 1e-2,

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/parameter_checks.hpp"
 #include "models/elements/tyre.hpp"
 
@@ -16,21 +17,14 @@ constexpr int n = HalfCar::n_q;
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // 1 mm, 1 mrad, 1 cm/s scales
 const char* const kAxle[2] = {"front", "rear"};
 
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
-
 void check_stop(std::vector<ParameterIssue>& out, const std::string& key,
                 const std::optional<SuspensionStop>& s) {
   if (!s || s->table) return;
   if (!(s->gap > 0) || !std::isfinite(s->gap))
-    out.push_back({key + ".gap", "must be a positive travel (m), got " + number(s->gap)});
+    out.push_back({key + ".gap", "must be a positive travel (m), got " + format_number(s->gap)});
   if (!(s->stiffness > 0) || !std::isfinite(s->stiffness))
-    out.push_back(
-        {key + ".stiffness", "must be a positive stiffness (N/m), got " + number(s->stiffness)});
+    out.push_back({key + ".stiffness",
+                   "must be a positive stiffness (N/m), got " + format_number(s->stiffness)});
 }
 
 }  // namespace
@@ -66,8 +60,8 @@ std::vector<ParameterIssue> HalfCarParameters::validate() const {
       if (bp.name == own)
         out.push_back({key + ".name", "'" + bp.name + "' is taken by the model's own outputs"});
     if (!std::isfinite(bp.ahead_of_cg))
-      out.push_back(
-          {key + ".ahead_of_cg", "must be a finite distance (m), got " + number(bp.ahead_of_cg)});
+      out.push_back({key + ".ahead_of_cg",
+                     "must be a finite distance (m), got " + format_number(bp.ahead_of_cg)});
   }
   return out;
 }
@@ -144,8 +138,9 @@ HalfCar::HalfCar(const HalfCarParameters& p, double speed, const HalfCarNonlinea
                         "body acceleration over the front axle");
   output_channels().add("rear_body.accel_z", "m/s^2", 1e-2, "body acceleration over the rear axle");
   for (const BodyPoint& bp : p_.points)
-    output_channels().add(bp.name + ".accel_z", "m/s^2", 1e-2,
-                          "body acceleration " + number(bp.ahead_of_cg) + " m ahead of the CG");
+    output_channels().add(
+        bp.name + ".accel_z", "m/s^2", 1e-2,
+        "body acceleration " + format_number(bp.ahead_of_cg) + " m ahead of the CG");
   for (int k = 0; k < 2; ++k) {
     const std::string a = kAxle[k];
     output_channels().add(a + "_axle.accel_z", "m/s^2", 1e-2, "unsprung mass acceleration");
@@ -158,7 +153,7 @@ HalfCar::HalfCar(const HalfCarParameters& p, double speed, const HalfCarNonlinea
     output_channels().add(a + "_suspension.stop_force", "N", 1e2,
                           "bump (positive) or rebound (negative) stop force on the body");
     output_channels().add(a + "_tyre.force", "N", 1e2,
-                          "total vertical tyre force (static load " + number(W_[k]) +
+                          "total vertical tyre force (static load " + format_number(W_[k]) +
                               " N included), positive in compression");
     output_channels().add(a + "_tyre.force_dynamic", "N", 1e2,
                           "dynamic tyre force (total less the static load)");

@@ -6,17 +6,11 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // INT(v) of ASTM E1926 for a v that should be a whole number or a half (0.25/dx + 0.5 for
 // dx = 0.1 is 3 in exact arithmetic). A spacing computed from positions carries a relative
@@ -43,9 +37,11 @@ Eigen::Vector4d GoldenCar::B() const {
 
 IriFilter iri_filter(double dx, const GoldenCar& car) {
   if (!(dx > 0) || !std::isfinite(dx))
-    throw Error("IRI filter: the sample spacing must be a positive length (m), got " + num(dx));
+    throw Error("IRI filter: the sample spacing must be a positive length (m), got " +
+                format_number(dx, 6));
   if (!(car.speed > 0) || !std::isfinite(car.speed))
-    throw Error("IRI filter: the Golden Car speed must be positive (m/s), got " + num(car.speed));
+    throw Error("IRI filter: the Golden Car speed must be positive (m/s), got " +
+                format_number(car.speed, 6));
   const Eigen::Matrix4d A = car.A();
   IriFilter f;
   // Exact discretisation with the input held over each interval (ASTM E1926):
@@ -74,12 +70,13 @@ IriResult compute_iri(const std::vector<double>& x, const std::vector<double>& z
     if (!issues.empty()) throw InputError(issues);
   };
   if (!(o.segment_length > 0) || !std::isfinite(o.segment_length))
-    issues.push_back(
-        {o.source, 0, 0, "segment",
-         "the segment length must be a positive length (m), got " + num(o.segment_length)});
+    issues.push_back({o.source, 0, 0, "segment",
+                      "the segment length must be a positive length (m), got " +
+                          format_number(o.segment_length, 6)});
   if (!(o.car.speed > 0) || !std::isfinite(o.car.speed))
-    issues.push_back({o.source, 0, 0, "speed",
-                      "the Golden Car speed must be positive (m/s), got " + num(o.car.speed)});
+    issues.push_back(
+        {o.source, 0, 0, "speed",
+         "the Golden Car speed must be positive (m/s), got " + format_number(o.car.speed, 6)});
   if (x.size() != z.size())
     issues.push_back({o.source, 0, 0, "",
                       "the profile has " + std::to_string(x.size()) + " positions but " +
@@ -94,7 +91,7 @@ IriResult compute_iri(const std::vector<double>& x, const std::vector<double>& z
     if (!std::isfinite(x[i]))
       fail(i, "sample " + std::to_string(i + 1) + ": position is not finite");
     if (!std::isfinite(z[i]))
-      fail(i, "sample " + std::to_string(i + 1) + " (x = " + num(x[i]) +
+      fail(i, "sample " + std::to_string(i + 1) + " (x = " + format_number(x[i], 6) +
                   " m): elevation is not finite");
   }
   throw_now();
@@ -102,8 +99,8 @@ IriResult compute_iri(const std::vector<double>& x, const std::vector<double>& z
   // Uniform spacing: every step within the tolerance of the mean spacing.
   const double dx = (x[N - 1] - x[0]) / static_cast<double>(N - 1);
   if (!(dx > 0)) {
-    fail(N - 1, "the distance must increase along the profile (first sample at x = " + num(x[0]) +
-                    " m, last at " + num(x[N - 1]) + " m)");
+    fail(N - 1, "the distance must increase along the profile (first sample at x = " +
+                    format_number(x[0], 6) + " m, last at " + format_number(x[N - 1], 6) + " m)");
     throw_now();
   }
   std::size_t bad_steps = 0, first_bad = 0;
@@ -112,10 +109,11 @@ IriResult compute_iri(const std::vector<double>& x, const std::vector<double>& z
       first_bad = i;
   if (bad_steps > 0) {
     const std::size_t i = first_bad;
-    fail(i, "the spacing is not uniform: the step from x = " + num(x[i - 1]) + " m to " +
-                num(x[i]) + " m (sample " + std::to_string(i + 1) + ") is " + num(x[i] - x[i - 1]) +
-                " m, the mean spacing is " + num(dx) + " m (tolerance " +
-                num(100 * o.spacing_tolerance) + " %" +
+    fail(i, "the spacing is not uniform: the step from x = " + format_number(x[i - 1], 6) +
+                " m to " + format_number(x[i], 6) + " m (sample " + std::to_string(i + 1) +
+                ") is " + format_number(x[i] - x[i - 1], 6) + " m, the mean spacing is " +
+                format_number(dx, 6) + " m (tolerance " +
+                format_number(100 * o.spacing_tolerance, 6) + " %" +
                 (bad_steps > 1 ? "; " + std::to_string(bad_steps) + " steps are off" : "") +
                 "); the IRI needs uniformly spaced samples: resample the profile onto a uniform "
                 "grid first (vdsim iri --dx)");
@@ -131,17 +129,18 @@ IriResult compute_iri(const std::vector<double>& x, const std::vector<double>& z
   // The 11 m initialisation needs Y_{1+n}; at least one slope needs Y_{1+k}.
   const std::size_t needed = std::max(n, k) + 1;
   if (N < needed) {
-    fail(N - 1, "the profile is too short for the IRI: " + num(x[N - 1] - x[0]) + " m (" +
-                    std::to_string(N) + " samples at " + num(dx) +
+    fail(N - 1, "the profile is too short for the IRI: " + format_number(x[N - 1] - x[0], 6) +
+                    " m (" + std::to_string(N) + " samples at " + format_number(dx, 6) +
                     " m); the ASTM E1926 11 m initialisation needs at least " +
-                    num(static_cast<double>(std::max(n, k)) * dx) + " m (" +
+                    format_number(static_cast<double>(std::max(n, k)) * dx, 6) + " m (" +
                     std::to_string(needed) + " samples at this spacing)");
     throw_now();
   }
   if (!(o.segment_length >= dx)) {
     issues.push_back({o.source, 0, 0, "segment",
-                      "the segment length (" + num(o.segment_length) +
-                          " m) must not be shorter than the sample spacing (" + num(dx) + " m)"});
+                      "the segment length (" + format_number(o.segment_length, 6) +
+                          " m) must not be shorter than the sample spacing (" +
+                          format_number(dx, 6) + " m)"});
     throw_now();
   }
   // Rounded to nanometres (+ 0.0 turns −0 into 0), so that x_1 − dx of a file starting at
@@ -151,7 +150,7 @@ IriResult compute_iri(const std::vector<double>& x, const std::vector<double>& z
     issues.push_back({o.source, 0, 0, "origin",
                       "the profile origin (start of the first segment) must not lie after the "
                       "first sample at x = " +
-                          num(x[0]) + " m, got " + num(r.origin) + " m"});
+                          format_number(x[0], 6) + " m, got " + format_number(r.origin, 6) + " m"});
     throw_now();
   }
 

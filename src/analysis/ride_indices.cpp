@@ -4,17 +4,11 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim::ride {
 
 namespace {
-
-std::string num(double v, int precision = 4) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << v;
-  return os.str();
-}
 
 // Sperling band (road_indices.md): 0.5–30 Hz.
 constexpr double kSperlingLow = 0.5, kSperlingHigh = 30.0;  // Hz
@@ -130,12 +124,14 @@ DlcResult dynamic_load_coefficient(const std::vector<double>& force,
   r.standard_deviation = std::sqrt(var);
   if (static_load) {
     if (!(*static_load > 0.0))
-      throw Error("the static load must be a positive force (N), got " + num(*static_load));
+      throw Error("the static load must be a positive force (N), got " +
+                  format_number(*static_load, 4));
     r.static_load = *static_load;
   } else {
     if (!(std::abs(mean) > r.standard_deviation))
-      throw Error("the channel's mean (" + num(mean) + " N) is not larger than its standard " +
-                  "deviation (" + num(r.standard_deviation) +
+      throw Error("the channel's mean (" + format_number(mean, 4) +
+                  " N) is not larger than its standard " + "deviation (" +
+                  format_number(r.standard_deviation, 4) +
                   " N): it looks like a dynamic force only; give static_load (e.g. \"40 kN\"; "
                   "vdsim ride: --static-load)");
     r.static_load = std::abs(mean);
@@ -157,8 +153,8 @@ IndexResult compute_index(const IndexSpec& spec, const std::vector<double>& t,
     while (first < t.size() && t[first] < *spec.from - 1e-9) ++first;
     if (first == t.size())
       throw Error(std::string(to_string(spec.kind)) + " of '" + spec.channel + "': from " +
-                  num(*spec.from) + " s is after the last sample (t = " +
-                  (t.empty() ? std::string("none") : num(t.back())) + " s)");
+                  format_number(*spec.from, 4) + " s is after the last sample (t = " +
+                  (t.empty() ? std::string("none") : format_number(t.back(), 4)) + " s)");
   }
   std::vector<double> ts(t.begin() + static_cast<long>(first), t.end());
   std::vector<double> xs(x.begin() + static_cast<long>(first), x.end());
@@ -169,7 +165,7 @@ IndexResult compute_index(const IndexSpec& spec, const std::vector<double>& t,
   if (!(dt > 0.0)) throw Error("the time axis does not increase");
   // The last sample may sit off the grid (the run's end time or a terminal event): drop it.
   if (std::abs((ts.back() - ts[ts.size() - 2]) - dt) > 1e-6 * dt) {
-    r.warnings.push_back("the last sample (t = " + num(ts.back(), 8) +
+    r.warnings.push_back("the last sample (t = " + format_number(ts.back(), 8) +
                          " s) is off the uniform grid and was left out");
     ts.pop_back();
     xs.pop_back();
@@ -177,7 +173,7 @@ IndexResult compute_index(const IndexSpec& spec, const std::vector<double>& t,
   for (std::size_t i = 1; i < ts.size(); ++i)
     if (std::abs((ts[i] - ts[i - 1]) - dt) > 1e-6 * dt)
       throw Error("the samples of '" + spec.channel + "' are not uniformly spaced (at t = " +
-                  num(ts[i], 8) + " s); ride indices need a fixed output interval");
+                  format_number(ts[i], 8) + " s); ride indices need a fixed output interval");
   r.samples = ts.size();
   r.t_first = ts.front();
   r.t_last = ts.back();
@@ -187,15 +183,17 @@ IndexResult compute_index(const IndexSpec& spec, const std::vector<double>& t,
 
   auto rate_warning = [&](double needed, Weighting w, const char* what) {
     if (nyquist < needed)
-      r.warnings.push_back("output sample rate " + num(r.sample_rate) + " Hz: content above its " +
-                           "Nyquist frequency " + num(nyquist) + " Hz is not in the record, but " +
-                           what + " weighs up to " + num(needed) + " Hz (|W| = " +
-                           num(weighting_gain(w, nyquist), 3) + " at " + num(nyquist) +
-                           " Hz); set simulation.output_interval <= " + num(0.5 / needed) + " s");
+      r.warnings.push_back(
+          "output sample rate " + format_number(r.sample_rate, 4) + " Hz: content above its " +
+          "Nyquist frequency " + format_number(nyquist, 4) + " Hz is not in the record, but " +
+          what + " weighs up to " + format_number(needed, 4) + " Hz (|W| = " +
+          format_number(weighting_gain(w, nyquist), 3) + " at " + format_number(nyquist, 4) +
+          " Hz); set simulation.output_interval <= " + format_number(0.5 / needed, 4) + " s");
   };
   auto short_warning = [&] {
     if (duration < kShortRecord)
-      r.warnings.push_back("only " + num(duration) + " s of record after from: fewer than 5 " +
+      r.warnings.push_back("only " + format_number(duration, 4) +
+                           " s of record after from: fewer than 5 " +
                            "periods of 0.5 Hz, so the value of random vibration scatters widely");
   };
 

@@ -5,6 +5,9 @@
 #include <sstream>
 #include <string>
 
+#include "core/format.hpp"
+#include "core/parameter_checks.hpp"
+
 namespace vdsim {
 
 namespace {
@@ -14,27 +17,8 @@ constexpr double kFoot = 0.3048;  // m, exact
 // Kept at 386 (not 386.09) in both variants: it defines the printed unit, it is not a defect.
 constexpr double kProgramG = 386.0;
 
-void require_positive(std::vector<ParameterIssue>& out, const std::string& key, double v,
-                      const char* unit) {
-  if (!(v > 0.0) || !std::isfinite(v)) {
-    std::ostringstream os;
-    os << "must be a positive number (" << unit << "), got " << v;
-    out.push_back({key, os.str()});
-  }
-}
-
-// Same contract as the rail models: the issues as an InputError, keys relative to the struct.
-void throw_if_invalid(const std::vector<ParameterIssue>& issues) {
-  if (issues.empty()) return;
-  std::vector<Diagnostic> ds;
-  for (const auto& i : issues) ds.push_back({"weinstock_full_car", 0, 0, i.key, i.message});
-  throw InputError(std::move(ds));
-}
-
 std::string beta_text(double beta) {
-  std::ostringstream os;
-  os << beta;
-  return os.str();
+  return format_number(beta, 6);
 }
 
 }  // namespace
@@ -129,7 +113,7 @@ std::vector<ResultTable> full_car_program_response(const FullCarProgramParameter
       issues.push_back({"frequencies_hz[" + std::to_string(i) + "]", os.str()});
     }
   }
-  throw_if_invalid(issues);
+  throw_if_invalid("weinstock_full_car", issues);
 
   const std::string variant = as_run ? "as run" : "intended";
   std::vector<ResultTable> tables;

@@ -17,7 +17,6 @@
 #include "core/units.hpp"
 #include "io/run_config.hpp"
 #include "io/spectrum_spec.hpp"
-#include "models/rail/hunting_estimates.hpp"
 
 namespace vdsim::cli {
 
@@ -114,22 +113,15 @@ int run_critical_speed(const Common& c, const std::string& speeds, bool linear) 
   summary.columns = {"linear_critical_speed"};
   summary.units = {"m/s"};
   summary.rows = {{vc}};
-  if (const auto* v = dynamic_cast<const rail::TwoAxleVehicle*>(rc.model.get())) {
-    const auto e = rail::wheelset_hunting_estimate(v->parameters());
-    fmt::print(
-        "\nWheelset (kinematic) hunting with the body held fixed, ω_y² = (Ky/2 + kg)/m "
-        "(Weinstock §2.6):\n"
-        "  eq. 2-96 as printed             {}\n"
-        "  eq. 2-96 corrected (ω_L² + ω_T²) {}\n"
-        "  eq. 2-97 (A term neglected)      {}\n"
-        "  exact Routh–Hurwitz of 2-94      {}\n",
-        speed_text(e.eq_2_96_printed, r), speed_text(e.eq_2_96_corrected, r),
-        speed_text(e.eq_2_97, r), speed_text(e.routh_hurwitz, r));
-    summary.columns.insert(summary.columns.end(), {"eq_2_96_printed", "eq_2_96_corrected",
-                                                   "eq_2_97", "routh_hurwitz_2_94"});
-    summary.units.insert(summary.units.end(), {"m/s", "m/s", "m/s", "m/s"});
-    summary.rows[0].insert(summary.rows[0].end(),
-                           {e.eq_2_96_printed, e.eq_2_96_corrected, e.eq_2_97, e.routh_hurwitz});
+  const CriticalSpeedEstimates est = rc.model->critical_speed_estimates();
+  if (!est.estimates.empty()) {
+    fmt::print("\n{}:\n", est.title);
+    for (const auto& e : est.estimates) {
+      fmt::print("  {} {}\n", e.label, speed_text(e.speed, r));
+      summary.columns.push_back(e.column);
+      summary.units.push_back("m/s");
+      summary.rows[0].push_back(e.speed);
+    }
   }
   tables.push_back(summary);
   write_outputs(tables, {"crossings", "critical_speed"}, c.csv, c.h5, c.force);

@@ -25,6 +25,7 @@
 #include "cli/commands.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "core/units.hpp"
 #include "excitation/profile.hpp"
 #include "io/profile_files.hpp"
@@ -87,10 +88,6 @@ io::ProfileTable read_table(const IriCommandOptions& o) {
   return t;
 }
 
-std::string num(double v) {
-  return fmt::format("{:.6g}", v);
-}
-
 int run_iri(const IriCommandOptions& o) {
   const double segment = length_option(o.segment, "--segment");
   const double new_dx = o.dx.empty() ? 0.0 : length_option(o.dx, "--dx");
@@ -133,10 +130,10 @@ int run_iri(const IriCommandOptions& o) {
     if (o.origin.empty())
       opt.origin = std::round((x.front() - file_dx) * 1e9) / 1e9 + 0.0;  // + 0.0: no "-0"
     if (opt.origin > x.front() + 1e-9 * file_dx)
-      throw InputError(
-          {{"command line", 0, 0, "--origin",
-            "the origin " + num(opt.origin) + " m must not lie after the first sample at " +
-                num(x.front()) + " m"}});
+      throw InputError({{"command line", 0, 0, "--origin",
+                         "the origin " + format_number(opt.origin, 6) +
+                             " m must not lie after the first sample at " +
+                             format_number(x.front(), 6) + " m"}});
     const double eps = 1e-9 * new_dx;
     for (double j = std::ceil((x.front() - opt.origin) / new_dx - 1e-9);; j += 1.0) {
       const double s = opt.origin + j * new_dx;
@@ -161,20 +158,23 @@ int run_iri(const IriCommandOptions& o) {
 
   const IriResult& r0 = results.front();
   const std::vector<double>& xs = grid.empty() ? x : grid;
-  fmt::print("{}: {} samples, {} … {} m, spacing {} m{}\n", o.file, n_file, num(x.front()),
-             num(x.back()), num((x.back() - x.front()) / static_cast<double>(n_file - 1)),
-             grid.empty() ? ""
-                          : fmt::format("; resampled (natural cubic spline) to {} samples at "
-                                        "{} m from the origin {} m",
-                                        grid.size(), num(new_dx), num(r0.origin)));
+  fmt::print("{}: {} samples, {} … {} m, spacing {} m{}\n", o.file, n_file,
+             format_number(x.front(), 6), format_number(x.back(), 6),
+             format_number((x.back() - x.front()) / static_cast<double>(n_file - 1), 6),
+             grid.empty()
+                 ? ""
+                 : fmt::format("; resampled (natural cubic spline) to {} samples at "
+                               "{} m from the origin {} m",
+                               grid.size(), format_number(new_dx, 6), format_number(r0.origin, 6)));
   const double init_base =
       o.astm_init ? 11.0 : xs[static_cast<std::size_t>(r0.init_intervals)] - r0.origin;
   fmt::print(
       "IRI (ASTM E1926 Golden Car at 80 km/h): dx = {} m, slope base k = {} ({} m), "
       "11 m initialisation to sample {} divided by {} m ({}), segments of {} m from {} m\n\n",
-      num(r0.dx), r0.slope_base, num(r0.slope_base * r0.dx), r0.init_intervals + 1, num(init_base),
+      format_number(r0.dx, 6), r0.slope_base, format_number(r0.slope_base * r0.dx, 6),
+      r0.init_intervals + 1, format_number(init_base, 6),
       o.astm_init ? "ASTM E1926 literally" : "the position of the 11 m point, EN 13036-5 values",
-      num(segment), num(r0.origin));
+      format_number(segment, 6), format_number(r0.origin, 6));
 
   ResultTable table;
   table.title = "IRI per segment (ASTM E1926): " + o.file;
@@ -214,11 +214,11 @@ int run_iri(const IriCommandOptions& o) {
     table.notes.push_back(
         fmt::format("mean of all {} RS values of {}: {:.6f} m/km", r.rs.size(), name, r.mean_rs));
   }
-  table.notes.push_back(
-      fmt::format("dx {} m, slope base k {}, 11 m initialisation {}{}", num(r0.dx), r0.slope_base,
-                  o.astm_init ? "ASTM E1926 literal (divided by 11 m)"
-                              : "official (divided by the position of the 11 m point)",
-                  grid.empty() ? "" : ", resampled by natural cubic spline"));
+  table.notes.push_back(fmt::format(
+      "dx {} m, slope base k {}, 11 m initialisation {}{}", format_number(r0.dx, 6), r0.slope_base,
+      o.astm_init ? "ASTM E1926 literal (divided by 11 m)"
+                  : "official (divided by the position of the 11 m point)",
+      grid.empty() ? "" : ", resampled by natural cubic spline"));
   if (!o.csv.empty()) {
     write_outputs({table}, {"iri"}, o.csv, "", o.force);
     fmt::print("wrote {}\n", o.csv);

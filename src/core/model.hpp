@@ -38,6 +38,18 @@ class Workspace {
   std::vector<double> scratch;  // model-specific, sized by Model::scratch_size()
 };
 
+// Closed-form critical-speed estimates a model may offer beside the eigenvalue analysis
+// (`vdsim modes` prints and tabulates them); empty for most models.
+struct CriticalSpeedEstimates {
+  struct Estimate {
+    std::string column;  // table column name
+    std::string label;   // printed label, padded to align the values
+    double speed;        // m/s
+  };
+  std::string title;  // what is estimated, under which assumptions
+  std::vector<Estimate> estimates;
+};
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -73,6 +85,8 @@ class Model {
   void outputs(double t, ConstVecRef x, ConstVecRef u, VecRef y, Workspace& ws) const;
   void event_functions(double t, ConstVecRef x, ConstVecRef u, VecRef g, Workspace& ws) const;
 
+  CriticalSpeedEstimates critical_speed_estimates() const { return do_critical_speed_estimates(); }
+
  protected:
   Model(std::string type_name, double speed) : type_name_(std::move(type_name)), speed_(speed) {}
 
@@ -89,6 +103,7 @@ class Model {
   virtual void do_outputs(double t, ConstVecRef x, ConstVecRef u, VecRef y, Workspace& ws) const;
   virtual void do_event_functions(double t, ConstVecRef x, ConstVecRef u, VecRef g,
                                   Workspace& ws) const;
+  virtual CriticalSpeedEstimates do_critical_speed_estimates() const { return {}; }
 
  private:
   void check_sizes(const char* what, ConstVecRef x, ConstVecRef u) const;

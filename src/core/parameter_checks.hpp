@@ -11,7 +11,7 @@
 
 namespace vdsim {
 
-inline void require_positive(std::vector<ParameterIssue>& out, const char* key, double v,
+inline void require_positive(std::vector<ParameterIssue>& out, const std::string& key, double v,
                              const char* unit) {
   if (!(v > 0.0) || !std::isfinite(v)) {
     std::ostringstream os;
@@ -20,13 +20,19 @@ inline void require_positive(std::vector<ParameterIssue>& out, const char* key, 
   }
 }
 
-inline void require_non_negative(std::vector<ParameterIssue>& out, const char* key, double v,
+inline void require_non_negative(std::vector<ParameterIssue>& out, const std::string& key, double v,
                                  const char* unit) {
   if (!(v >= 0.0) || !std::isfinite(v)) {
     std::ostringstream os;
     os << "must be zero or positive (" << unit << "), got " << v;
     out.push_back({key, os.str()});
   }
+}
+
+inline void require_finite(std::vector<ParameterIssue>& out, const std::string& key, double v,
+                           const char* unit) {
+  if (!std::isfinite(v))
+    out.push_back({key, std::string("must be a finite number (") + unit + ")"});
 }
 
 // Throws InputError listing the issues (keys relative to the struct) when there are any; for

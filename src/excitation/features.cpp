@@ -5,19 +5,13 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim {
 
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // Quintic smoothstep and its derivatives, clamped outside [0, 1] (the form of SmoothStep).
 ProfileSample smoothstep(double tau) {
@@ -32,7 +26,8 @@ ProfileSample smoothstep(double tau) {
 
 CosineBump::CosineBump(double height, double at, double length)
     : height_(height), at_(at), length_(length) {
-  if (!(length > 0.0)) throw Error("cosine bump: length must be > 0, got " + num(length));
+  if (!(length > 0.0))
+    throw Error("cosine bump: length must be > 0, got " + format_number(length, 6));
   if (!std::isfinite(height) || !std::isfinite(at))
     throw Error("cosine bump: height and position must be finite");
 }
@@ -46,16 +41,16 @@ ProfileSample CosineBump::at(double s) const {
 }
 
 std::string CosineBump::describe() const {
-  return "cosine bump height " + num(height_) + " m, length " + num(length_) + " m, centred at " +
-         num(at_) + " m";
+  return "cosine bump height " + format_number(height_, 6) + " m, length " +
+         format_number(length_, 6) + " m, centred at " + format_number(at_, 6) + " m";
 }
 
 Pothole::Pothole(double depth, double at, double length, double edge)
     : depth_(depth), at_(at), length_(length), edge_(edge) {
-  if (!(length > 0.0)) throw Error("pothole: length must be > 0, got " + num(length));
+  if (!(length > 0.0)) throw Error("pothole: length must be > 0, got " + format_number(length, 6));
   if (!(edge > 0.0) || edge > 0.5 * length)
-    throw Error("pothole: edge must be in (0, length/2] = (0, " + num(0.5 * length) + "] m, got " +
-                num(edge));
+    throw Error("pothole: edge must be in (0, length/2] = (0, " + format_number(0.5 * length, 6) +
+                "] m, got " + format_number(edge, 6));
   if (!std::isfinite(depth) || !std::isfinite(at))
     throw Error("pothole: depth and position must be finite");
 }
@@ -70,8 +65,8 @@ ProfileSample Pothole::at(double s) const {
 }
 
 std::string Pothole::describe() const {
-  return "pothole depth " + num(depth_) + " m, length " + num(length_) + " m (edges " + num(edge_) +
-         " m), centred at " + num(at_) + " m";
+  return "pothole depth " + format_number(depth_, 6) + " m, length " + format_number(length_, 6) +
+         " m (edges " + format_number(edge_, 6) + " m), centred at " + format_number(at_, 6) + " m";
 }
 
 }  // namespace vdsim

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "excitation/fft.hpp"
 
 namespace vdsim {
@@ -16,10 +17,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
+  return format_number(v, 6);
 }
 
 // Uniform phase in [0, 2π) from 53 random bits (specified exactly, so reproducible anywhere).

@@ -6,17 +6,11 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim {
 
 namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // Quintic smoothstep S(τ) and its first two derivatives, clamped outside [0, 1].
 struct Smooth {
@@ -41,7 +35,8 @@ double smoothstep_integral(double tau) {
 
 Sinusoid::Sinusoid(double amplitude, double wavelength, double phase)
     : amplitude_(amplitude), wavelength_(wavelength), phase_(phase) {
-  if (!(wavelength > 0.0)) throw Error("sinusoid: wavelength must be > 0, got " + num(wavelength));
+  if (!(wavelength > 0.0))
+    throw Error("sinusoid: wavelength must be > 0, got " + format_number(wavelength, 6));
   k_ = 2.0 * std::numbers::pi / wavelength;
 }
 
@@ -52,13 +47,13 @@ ProfileSample Sinusoid::at(double s) const {
 }
 
 std::string Sinusoid::describe() const {
-  return "sinusoid amplitude " + num(amplitude_) + " wavelength " + num(wavelength_) + " m phase " +
-         num(phase_) + " rad";
+  return "sinusoid amplitude " + format_number(amplitude_, 6) + " wavelength " +
+         format_number(wavelength_, 6) + " m phase " + format_number(phase_, 6) + " rad";
 }
 
 SmoothStep::SmoothStep(double amplitude, double at, double length)
     : amplitude_(amplitude), at_(at), length_(length) {
-  if (!(length > 0.0)) throw Error("step: length must be > 0, got " + num(length));
+  if (!(length > 0.0)) throw Error("step: length must be > 0, got " + format_number(length, 6));
 }
 
 ProfileSample SmoothStep::at(double s) const {
@@ -67,11 +62,12 @@ ProfileSample SmoothStep::at(double s) const {
 }
 
 std::string SmoothStep::describe() const {
-  return "step amplitude " + num(amplitude_) + " at " + num(at_) + " m over " + num(length_) + " m";
+  return "step amplitude " + format_number(amplitude_, 6) + " at " + format_number(at_, 6) +
+         " m over " + format_number(length_, 6) + " m";
 }
 
 Kink::Kink(double angle, double at, double length) : angle_(angle), at_(at), length_(length) {
-  if (!(length > 0.0)) throw Error("kink: length must be > 0, got " + num(length));
+  if (!(length > 0.0)) throw Error("kink: length must be > 0, got " + format_number(length, 6));
 }
 
 ProfileSample Kink::at(double s) const {
@@ -82,7 +78,8 @@ ProfileSample Kink::at(double s) const {
 }
 
 std::string Kink::describe() const {
-  return "kink angle " + num(angle_) + " rad at " + num(at_) + " m over " + num(length_) + " m";
+  return "kink angle " + format_number(angle_, 6) + " rad at " + format_number(at_, 6) +
+         " m over " + format_number(length_, 6) + " m";
 }
 
 SampledProfile::SampledProfile(std::vector<double> distance, std::vector<double> value,
@@ -96,7 +93,8 @@ SampledProfile::SampledProfile(std::vector<double> distance, std::vector<double>
       throw Error(origin_ + ": sample " + std::to_string(i) + " is not finite");
     if (i > 0 && !(s_[i] > s_[i - 1]))
       throw Error(origin_ + ": distance must increase strictly, but sample " + std::to_string(i) +
-                  " (" + num(s_[i]) + " m) follows " + num(s_[i - 1]) + " m");
+                  " (" + format_number(s_[i], 6) + " m) follows " + format_number(s_[i - 1], 6) +
+                  " m");
   }
   // Natural cubic spline: tridiagonal system for the knot second derivatives, m0 = mn-1 = 0
   // (Thomas algorithm; diagonally dominant, so no pivoting is needed).
@@ -140,7 +138,8 @@ ProfileSample SampledProfile::at(double s) const {
 
 std::string SampledProfile::describe() const {
   return "samples from " + origin_ + " (" + std::to_string(s_.size()) + " points, " +
-         num(s_.front()) + " … " + num(s_.back()) + " m, natural cubic spline)";
+         format_number(s_.front(), 6) + " … " + format_number(s_.back(), 6) +
+         " m, natural cubic spline)";
 }
 
 SumProfile::SumProfile(std::vector<std::shared_ptr<const Profile>> parts)

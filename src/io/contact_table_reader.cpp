@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim::io {
 namespace {
@@ -56,13 +57,6 @@ enum : int {
   kC23 = 9,
   kZ = 10
 };
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 // Column j at displacement x: the row itself when x is on the grid (within eps; the shipped
 // file's grid is symmetric, so every mirrored row exists), else linear between the neighbours.
@@ -143,7 +137,7 @@ elements::ContactTable read_dytsi_contact_table(const std::string& path,
     if (v[kN] < 0.0) problem(lineno, std::string(kName[kN]) + " is negative: " + tok[kN]);
     if (!col[kS].empty() && !(v[kS] > col[kS].back()))
       problem(lineno, "the displacement must increase from row to row (" + tok[kS] + " after " +
-                          number(col[kS].back()) + ")");
+                          format_number(col[kS].back()) + ")");
     for (int j = 0; j < kCols; ++j) col[j].push_back(v[j]);
     lines.push_back(lineno);
   }
@@ -155,7 +149,8 @@ elements::ContactTable read_dytsi_contact_table(const std::string& path,
               "wheel is the mirror image of the left), got " +
                   std::to_string(s.size()) + " rows" +
                   (s.empty() ? std::string()
-                             : " from " + number(s.front()) + " to " + number(s.back()) + " m"));
+                             : " from " + format_number(s.front()) + " to " +
+                                   format_number(s.back()) + " m"));
   }
   if (!problems.empty()) throw InputError(std::move(problems));
 
@@ -167,11 +162,12 @@ elements::ContactTable read_dytsi_contact_table(const std::string& path,
   const double b0 = value_at(col, kPos, 0.0, eps);
   if (!(contact_half_distance > 0.0) || !std::isfinite(contact_half_distance) ||
       std::abs(b0 / contact_half_distance - 1.0) > 0.1)
-    throw InputError({{path, 0, 0, "",
-                       "the wheelset's contact_half_distance " + number(contact_half_distance) +
-                           " m does not fit this table, whose contact point is " + number(b0) +
-                           " m from the wheelset centre at zero displacement (more than 10 % "
-                           "apart; lengths are in m)"}});
+    throw InputError(
+        {{path, 0, 0, "",
+          "the wheelset's contact_half_distance " + format_number(contact_half_distance) +
+              " m does not fit this table, whose contact point is " + format_number(b0) +
+              " m from the wheelset centre at zero displacement (more than 10 % "
+              "apart; lengths are in m)"}});
 
   // The wheelset grid: the file's displacements that have a mirror image inside the file.
   const double lo = std::max(s.front(), -s.back()), hi = std::min(s.back(), -s.front());

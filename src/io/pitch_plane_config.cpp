@@ -6,6 +6,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/format.hpp"
 #include "models/elements/contact.hpp"
 #include "models/road/full_car.hpp"
 #include "models/road/half_car.hpp"
@@ -72,12 +73,6 @@ void report(ConfigNode& params, const ParameterIssue& issue, const std::string& 
   params.error_at(issue.key, issue.message);
 }
 
-std::string number(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 bool check_speed(ConfigNode& model_node, std::optional<double> speed, const char* type,
                  const char* why) {
   if (!speed) return false;
@@ -109,10 +104,10 @@ std::optional<road::SuspensionStop> read_stop(ConfigNode& axle, const char* key)
     const auto gap = st->quantity("gap", "m", true);
     const auto k = st->quantity("stiffness", "N/m", true);
     if (gap && !(*gap > 0))
-      st->error_at("gap",
-                   "must be a positive travel beyond the static position (m), got " + number(*gap));
+      st->error_at("gap", "must be a positive travel beyond the static position (m), got " +
+                              format_number(*gap, 6));
     if (k && !(*k > 0))
-      st->error_at("stiffness", "must be a positive stiffness (N/m), got " + number(*k));
+      st->error_at("stiffness", "must be a positive stiffness (N/m), got " + format_number(*k, 6));
     s.gap = gap.value_or(NAN);
     s.stiffness = k.value_or(NAN);
   }

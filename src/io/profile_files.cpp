@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "core/layout.hpp"
 #include "core/units.hpp"
 #include "excitation/fft.hpp"
@@ -19,13 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace h5detail;
-
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(6);
-  os << v;
-  return os.str();
-}
 
 // ----------------------------------------------------------------------------------------------
 // HDF5 reading
@@ -244,13 +238,14 @@ ProfileTable read_profile_hdf5(const std::string& path, const std::string& datas
     for (std::size_t j = 0; j < cols; ++j)
       if (!std::isfinite(t.columns[j][i]))
         problem(i, t.names[j],
-                "value " + num(data[i * cols + j]) +
+                "value " + format_number(data[i * cols + j], 6) +
                     " is not finite (a gap in the profile?); fill or resample it");
     const auto& s = t.columns[0];
     if (i > 0 && std::isfinite(s[i]) && std::isfinite(s[i - 1]) && !(s[i] > s[i - 1]))
       problem(i, t.names[0],
-              t.names[0] + " must increase from row to row (it goes from " + num(s[i - 1]) +
-                  " to " + num(s[i]) + " m); sort the rows or remove duplicates");
+              t.names[0] + " must increase from row to row (it goes from " +
+                  format_number(s[i - 1], 6) + " to " + format_number(s[i], 6) +
+                  " m); sort the rows or remove duplicates");
   }
   if (!problems.empty()) throw InputError(problems);
   return t;
@@ -287,29 +282,30 @@ std::shared_ptr<const SampledProfile> measured_profile(const ProfileTable& t,
   std::vector<Diagnostic> problems;
   for (std::size_t i = 1; i < n && problems.size() < 20; ++i)
     if (steps[i - 1] > max_gap)
-      problems.push_back(at_row(
-          t, o.dataset, i, t.names[0],
-          "a gap of " + num(steps[i - 1]) + " m in " + t.names[0] + " (from " + num(s[i - 1]) +
-              " to " + num(s[i]) + " m; the median spacing is " + num(median) +
-              " m): the stretch between is missing. Fill it, or accept steps up to a larger "
-              "max_gap (now " +
-              num(max_gap) + " m)"));
+      problems.push_back(
+          at_row(t, o.dataset, i, t.names[0],
+                 "a gap of " + format_number(steps[i - 1], 6) + " m in " + t.names[0] + " (from " +
+                     format_number(s[i - 1], 6) + " to " + format_number(s[i], 6) +
+                     " m; the median spacing is " + format_number(median, 6) +
+                     " m): the stretch between is missing. Fill it, or accept steps up to a larger "
+                     "max_gap (now " +
+                     format_number(max_gap, 6) + " m)"));
   if (!problems.empty()) throw InputError(problems);
 
   if (o.resample > 0) {
     const double length = s.back() - s.front();
     if (!(o.resample < length))
       throw InputError({{t.file, 0, 0, o.dataset,
-                         "resample spacing " + num(o.resample) +
+                         "resample spacing " + format_number(o.resample, 6) +
                              " m is not shorter than the "
                              "profile (" +
-                             num(length) + " m)"}});
+                             format_number(length, 6) + " m)"}});
     // Checked before the count becomes an integer (a spacing of 1e-300 m would overflow it).
     if (!(length / o.resample <= 2e8))
-      throw InputError(
-          {{t.file, 0, 0, o.dataset,
-            "resample spacing " + num(o.resample) + " m gives more than 2e8 samples over " +
-                num(length) + " m; use a coarser spacing"}});
+      throw InputError({{t.file, 0, 0, o.dataset,
+                         "resample spacing " + format_number(o.resample, 6) +
+                             " m gives more than 2e8 samples over " + format_number(length, 6) +
+                             " m; use a coarser spacing"}});
     const SampledProfile spline(s, z, origin);
     const std::size_t m = static_cast<std::size_t>(std::floor(length / o.resample + 1e-9)) + 1;
     std::vector<double> s2(m), z2(m);
@@ -319,7 +315,7 @@ std::shared_ptr<const SampledProfile> measured_profile(const ProfileTable& t,
     }
     s = std::move(s2);
     z = std::move(z2);
-    origin += ", resampled to " + num(o.resample) + " m by the cubic spline";
+    origin += ", resampled to " + format_number(o.resample, 6) + " m by the cubic spline";
   }
 
   if (o.lambda_min > 0 || o.lambda_max > 0) {
@@ -327,15 +323,16 @@ std::shared_ptr<const SampledProfile> measured_profile(const ProfileTable& t,
       throw InputError({{t.file, 0, 0, o.dataset,
                          "the band-pass needs uniformly spaced samples, and these are not "
                          "(median spacing " +
-                             num(median) + " m); add resample: \"" + num(median) + " m\""}});
+                             format_number(median, 6) + " m); add resample: \"" +
+                             format_number(median, 6) + " m\""}});
     const double dx = (s.back() - s.front()) / static_cast<double>(s.size() - 1);
     const double length = s.back() - s.front();
     if (o.lambda_max > 0 && length < o.lambda_max)
       throw InputError({{t.file, 0, 0, o.dataset,
-                         "the profile (" + num(length) +
+                         "the profile (" + format_number(length, 6) +
                              " m) is shorter than the longest "
                              "wavelength to keep (" +
-                             num(o.lambda_max) +
+                             format_number(o.lambda_max, 6) +
                              " m); lower the band's "
                              "upper wavelength or use a longer record"}});
     try {
@@ -343,9 +340,12 @@ std::shared_ptr<const SampledProfile> measured_profile(const ProfileTable& t,
     } catch (const Error& e) {
       throw InputError({{t.file, 0, 0, o.dataset, e.what()}});
     }
-    origin += ", band-passed to wavelengths " + (o.lambda_min > 0 ? num(o.lambda_min) : "0") +
-              " … " + (o.lambda_max > 0 ? num(o.lambda_max) : "∞") + " m (zero-phase FFT mask, " +
-              (o.taper > 0 ? "raised-cosine edges ±" + num(100 * o.taper) + " %" : "ideal") + ")";
+    origin +=
+        ", band-passed to wavelengths " +
+        (o.lambda_min > 0 ? format_number(o.lambda_min, 6) : "0") + " … " +
+        (o.lambda_max > 0 ? format_number(o.lambda_max, 6) : "∞") + " m (zero-phase FFT mask, " +
+        (o.taper > 0 ? "raised-cosine edges ±" + format_number(100 * o.taper, 6) + " %" : "ideal") +
+        ")";
   }
   return std::make_shared<SampledProfile>(std::move(s), std::move(z), origin);
 }

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/layout.hpp"
 #include "excitation/excitation.hpp"
 #include "excitation/features.hpp"
@@ -21,13 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr double pi = std::numbers::pi;
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 bool is_rail_channel(const std::string& c) {
   return c == "alignment" || c == "vertical" || c == "cross_level" || c == "gauge";

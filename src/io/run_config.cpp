@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/layout.hpp"
 #include "io/config_node.hpp"
 #include "io/model_factory.hpp"
@@ -15,13 +16,6 @@ namespace vdsim::io {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 // One channel of `track:`. Every profile type (sinusoid, step, kink, cosine_bump, pothole, file,
 // hdf5, random, sum; the schema is in io/profile_spec.hpp) is read by read_profile_node, which

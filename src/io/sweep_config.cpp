@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "core/layout.hpp"
 #include "core/units.hpp"
 #include "io/config_node.hpp"
@@ -18,13 +19,6 @@ namespace vdsim::io {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 std::string read_text(const std::string& path, const Diagnostic& where) {
   std::ifstream in(path, std::ios::binary);

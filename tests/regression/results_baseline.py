@@ -35,6 +35,10 @@ STUDIES = {
     "modes_golden_car": ["modes", "road/golden_car.yaml", "--speeds", "40:120:40 km/h"],
     "modes_bogie": ["modes", "manchester/vehicle1.yaml", "--speeds", "20:80:20"],
     "modes_semitrailer": ["modes", "chapman/semitrailer.yaml", "--speeds", "10:30:10"],
+    "critical_poly552": ["critical-speed", "weinstock/poly552_sample.yaml", "--linear",
+                         "--speeds", "5:205 ft/s"],
+    "critical_bogie": ["critical-speed", "manchester/vehicle1.yaml", "--linear", "--speeds",
+                       "20:150"],
     "reproduce_app_c": ["reproduce", "weinstock/app_c_full_car.yaml", "--set", "variant=as_run"],
     "reproduce_app_c_intended": ["reproduce", "weinstock/app_c_full_car.yaml"],
     "reproduce_app_b": ["reproduce", "weinstock/app_b_half_car.yaml", "--set", "variant=as_run"],
@@ -71,7 +75,10 @@ def capture(vdsim, out):
                "--force"]
         rc, text = run(cmd)
         print(f"{name}: rc {rc}")
-        (out / f"{name}.study.txt").write_text(f"rc {rc}\n")
+        # The printed results too, without the lines that carry a wall time.
+        kept = [l for l in text.splitlines() if " s\n" not in l + "\n" or "speeds" not in l]
+        kept = [l for l in kept if not l.rstrip().endswith(" s") and "wrote" not in l]
+        (out / f"{name}.study.txt").write_text(f"rc {rc}\n" + "\n".join(kept) + "\n")
 
 
 def h5_items(path):
