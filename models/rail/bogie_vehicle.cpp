@@ -16,39 +16,90 @@ constexpr double kGravity = 9.80665;                           // m/s², standar
 
 }  // namespace
 
+const std::vector<Field<BogieVehicleParameters>>& bogie_vehicle_fields() {
+  using P = BogieVehicleParameters;
+  static const std::vector<Field<P>> f = {
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::positive, false, "m_c, car body mass"},
+      {"body_roll_inertia", "kg*m^2", VDSIM_MEMBER(P, body_roll_inertia), Check::positive, false,
+       "I_cx, car body roll inertia"},
+      {"body_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, body_yaw_inertia), Check::positive, false,
+       "I_cz, car body yaw inertia"},
+      {"bogie_mass", "kg", VDSIM_MEMBER(P, bogie_mass), Check::positive, false,
+       "m_b, bogie frame mass (each)"},
+      {"bogie_roll_inertia", "kg*m^2", VDSIM_MEMBER(P, bogie_roll_inertia), Check::positive, false,
+       "I_bx, bogie frame roll inertia"},
+      {"bogie_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, bogie_yaw_inertia), Check::positive, false,
+       "I_bz, bogie frame yaw inertia"},
+      {"wheelset_mass", "kg", VDSIM_MEMBER(P, wheelset_mass), Check::positive, false,
+       "m_w, wheelset mass (each)"},
+      {"wheelset_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, wheelset_yaw_inertia), Check::positive,
+       false, "I_wz, wheelset yaw inertia"},
+      {"primary_longitudinal_stiffness", "N/m", VDSIM_MEMBER(P, primary_longitudinal_stiffness),
+       Check::non_negative, false, "kx1 per axlebox (yaw stiffness 2 kx1 dp^2 per wheelset)"},
+      {"primary_lateral_stiffness", "N/m", VDSIM_MEMBER(P, primary_lateral_stiffness),
+       Check::non_negative, false, "ky1 per axlebox"},
+      {"primary_vertical_stiffness", "N/m", VDSIM_MEMBER(P, primary_vertical_stiffness),
+       Check::non_negative, false,
+       "kz1 per axlebox (bogie roll stiffness 2 kz1 dp^2 per wheelset)"},
+      {"primary_longitudinal_damping", "N*s/m", VDSIM_MEMBER(P, primary_longitudinal_damping),
+       Check::non_negative, false, "cx1 per axlebox"},
+      {"primary_lateral_damping", "N*s/m", VDSIM_MEMBER(P, primary_lateral_damping),
+       Check::non_negative, false, "cy1 per axlebox"},
+      {"primary_vertical_damping", "N*s/m", VDSIM_MEMBER(P, primary_vertical_damping),
+       Check::non_negative, false, "cz1 per axlebox"},
+      {"secondary_longitudinal_stiffness", "N/m", VDSIM_MEMBER(P, secondary_longitudinal_stiffness),
+       Check::non_negative, false, "kx2 per bogie side (yaw stiffness 2 kx2 ds^2 per bogie)"},
+      {"secondary_lateral_stiffness", "N/m", VDSIM_MEMBER(P, secondary_lateral_stiffness),
+       Check::non_negative, false, "ky2 per bogie side"},
+      {"secondary_vertical_stiffness", "N/m", VDSIM_MEMBER(P, secondary_vertical_stiffness),
+       Check::non_negative, false, "kz2 per bogie side (roll stiffness 2 kz2 ds^2 per bogie)"},
+      {"secondary_longitudinal_damping", "N*s/m", VDSIM_MEMBER(P, secondary_longitudinal_damping),
+       Check::non_negative, false, "cx2 per bogie side (yaw damping 2 cx2 ds^2)"},
+      {"secondary_lateral_damping", "N*s/m", VDSIM_MEMBER(P, secondary_lateral_damping),
+       Check::non_negative, false, "cy2 per bogie side"},
+      {"secondary_vertical_damping", "N*s/m", VDSIM_MEMBER(P, secondary_vertical_damping),
+       Check::non_negative, false, "cz2 per bogie side"},
+      {"secondary_yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, secondary_yaw_stiffness),
+       Check::non_negative, false, "kpsi2, the secondary spring's own yaw stiffness, per side"},
+      {"anti_roll_stiffness", "N*m/rad", VDSIM_MEMBER(P, anti_roll_stiffness), Check::non_negative,
+       false, "k_arb, anti-roll bar on the body-bogie roll, per bogie"},
+      {"rolling_radius", "m", VDSIM_MEMBER(P, rolling_radius), Check::positive, false,
+       "r0, also the axle (primary) height"},
+      {"contact_half_distance", "m", VDSIM_MEMBER(P, contact_half_distance), Check::positive, false,
+       "l, half the distance between the contact points"},
+      {"primary_lateral_semi_spacing", "m", VDSIM_MEMBER(P, primary_lateral_semi_spacing),
+       Check::positive, false, "dp, lateral semi-spacing of the axleboxes"},
+      {"secondary_lateral_semi_spacing", "m", VDSIM_MEMBER(P, secondary_lateral_semi_spacing),
+       Check::positive, false, "ds, lateral semi-spacing of the secondary springs"},
+      {"semi_wheelbase", "m", VDSIM_MEMBER(P, semi_wheelbase), Check::positive, false,
+       "a, half the bogie wheelbase"},
+      {"bogie_centre_semi_distance", "m", VDSIM_MEMBER(P, bogie_centre_semi_distance),
+       Check::positive, false, "b, half the distance between the bogie centres"},
+      {"body_cg_height", "m", VDSIM_MEMBER(P, body_cg_height), Check::finite, false,
+       "h_c, body CG above rail"},
+      {"secondary_height", "m", VDSIM_MEMBER(P, secondary_height), Check::finite, false,
+       "h_s, secondary suspension above rail"},
+      {"bogie_cg_height", "m", VDSIM_MEMBER(P, bogie_cg_height), Check::finite, false,
+       "h_b, bogie CG above rail"},
+      {"floor_height", "m", VDSIM_MEMBER(P, floor_height), Check::finite, false,
+       "floor points of the body.floor_*_accel_y outputs, above rail"},
+      {"conicity", "1", VDSIM_MEMBER(P, conicity), Check::non_negative, false,
+       "alpha, equivalent conicity"},
+      {"longitudinal_creep_coefficient", "N", VDSIM_MEMBER(P, longitudinal_creep_coefficient),
+       Check::positive, false, "f11 per wheel (Kalker)"},
+      {"lateral_creep_coefficient", "N", VDSIM_MEMBER(P, lateral_creep_coefficient),
+       Check::positive, false, "f22 per wheel (Kalker)"},
+      {"gravitational_stiffness", "N/m", VDSIM_MEMBER(P, gravitational_stiffness),
+       Check::non_negative, false, "kg; 0: 2 alpha W / l from the static axle load"},
+      {"gravitational_yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, gravitational_yaw_stiffness),
+       Check::non_negative, false, "ka, destabilising"},
+  };
+  return f;
+}
+
 std::vector<ParameterIssue> BogieVehicleParameters::validate() const {
   std::vector<ParameterIssue> out;
-  require_positive(out, "body_mass", body_mass, "kg");
-  require_positive(out, "body_roll_inertia", body_roll_inertia, "kg*m^2");
-  require_positive(out, "body_yaw_inertia", body_yaw_inertia, "kg*m^2");
-  require_positive(out, "bogie_mass", bogie_mass, "kg");
-  require_positive(out, "bogie_roll_inertia", bogie_roll_inertia, "kg*m^2");
-  require_positive(out, "bogie_yaw_inertia", bogie_yaw_inertia, "kg*m^2");
-  require_positive(out, "wheelset_mass", wheelset_mass, "kg");
-  require_positive(out, "wheelset_yaw_inertia", wheelset_yaw_inertia, "kg*m^2");
-  require_non_negative(out, "primary_longitudinal_stiffness", primary_longitudinal_stiffness,
-                       "N/m");
-  require_non_negative(out, "primary_lateral_stiffness", primary_lateral_stiffness, "N/m");
-  require_non_negative(out, "primary_vertical_stiffness", primary_vertical_stiffness, "N/m");
-  require_non_negative(out, "primary_longitudinal_damping", primary_longitudinal_damping, "N*s/m");
-  require_non_negative(out, "primary_lateral_damping", primary_lateral_damping, "N*s/m");
-  require_non_negative(out, "primary_vertical_damping", primary_vertical_damping, "N*s/m");
-  require_non_negative(out, "secondary_longitudinal_stiffness", secondary_longitudinal_stiffness,
-                       "N/m");
-  require_non_negative(out, "secondary_lateral_stiffness", secondary_lateral_stiffness, "N/m");
-  require_non_negative(out, "secondary_vertical_stiffness", secondary_vertical_stiffness, "N/m");
-  require_non_negative(out, "secondary_longitudinal_damping", secondary_longitudinal_damping,
-                       "N*s/m");
-  require_non_negative(out, "secondary_lateral_damping", secondary_lateral_damping, "N*s/m");
-  require_non_negative(out, "secondary_vertical_damping", secondary_vertical_damping, "N*s/m");
-  require_non_negative(out, "secondary_yaw_stiffness", secondary_yaw_stiffness, "N*m/rad");
-  require_non_negative(out, "anti_roll_stiffness", anti_roll_stiffness, "N*m/rad");
-  require_positive(out, "rolling_radius", rolling_radius, "m");
-  require_positive(out, "contact_half_distance", contact_half_distance, "m");
-  require_positive(out, "primary_lateral_semi_spacing", primary_lateral_semi_spacing, "m");
-  require_positive(out, "secondary_lateral_semi_spacing", secondary_lateral_semi_spacing, "m");
-  require_positive(out, "semi_wheelbase", semi_wheelbase, "m");
-  require_positive(out, "bogie_centre_semi_distance", bogie_centre_semi_distance, "m");
+  check_fields(bogie_vehicle_fields(), *this, out);
   // The two bogies must not overlap (the input offsets 2b and 2b + 2a must increase).
   if (semi_wheelbase > 0 && bogie_centre_semi_distance > 0 &&
       !(bogie_centre_semi_distance > semi_wheelbase)) {
@@ -57,15 +108,6 @@ std::vector<ParameterIssue> BogieVehicleParameters::validate() const {
        << bogie_centre_semi_distance;
     out.push_back({"bogie_centre_semi_distance", os.str()});
   }
-  require_finite(out, "body_cg_height", body_cg_height, "m");
-  require_finite(out, "secondary_height", secondary_height, "m");
-  require_finite(out, "bogie_cg_height", bogie_cg_height, "m");
-  require_finite(out, "floor_height", floor_height, "m");
-  require_non_negative(out, "conicity", conicity, "dimensionless");
-  require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
-  require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");
-  require_non_negative(out, "gravitational_stiffness", gravitational_stiffness, "N/m");
-  require_non_negative(out, "gravitational_yaw_stiffness", gravitational_yaw_stiffness, "N*m/rad");
   return out;
 }
 
@@ -154,15 +196,12 @@ const char* const kBogies[2] = {"bogie1", "bogie2"};
 
 BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
                            const BogieNonlinearities& nonlinear)
-    : Model(nonlinear.any() ? "bogie_vehicle (nonlinear)" : "bogie_vehicle", speed),
+    : Model(nonlinear.any() ? "bogie_vehicle (nonlinear)" : "bogie_vehicle", speed, speed_need),
       p_(p),
       nl_(nonlinear),
       k_(p.totals()),
       wheel_rail_(wheel_rail_parameters(p, nonlinear)) {
   throw_if_invalid("bogie_vehicle", p_.validate());
-  if (!(std::abs(speed) > 0.0) || !std::isfinite(speed))
-    throw Error("bogie_vehicle: speed must be non-zero (creepages divide by it), got " +
-                std::to_string(speed));
   if (const auto& st = nl_.body_bogie_lateral_stop) {
     if (!st->displacement.empty() || !st->force.empty()) {
       stop_table_ = std::make_shared<elements::TabulatedStop>(st->displacement, st->force,

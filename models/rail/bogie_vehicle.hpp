@@ -73,6 +73,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 #include "models/elements/contact.hpp"
 #include "models/rail/wheel_rail.hpp"
@@ -166,6 +167,10 @@ struct BogieVehicleParameters {
   Totals totals() const;
 };
 
+// The schema of the numeric parameters, in the order of the struct (every key optional: the
+// defaults are Manchester vehicle 1), for the config reader, `vdsim models` and validate().
+const std::vector<Field<BogieVehicleParameters>>& bogie_vehicle_fields();
+
 // The lateral bump stop between the car body and each bogie, on the secondary lateral
 // deflection Δs_i: a dead band (gap, stiffness) or a symmetric force–displacement table (|d| →
 // |F|, restoring; elements::TabulatedStop).
@@ -186,6 +191,7 @@ struct BogieNonlinearities {
 
 class BogieVehicle final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive, "creepages divide by it"};
   // Throws InputError for invalid parameters, Error for a zero speed or an unusable stop.
   BogieVehicle(const BogieVehicleParameters& p, double speed,
                const BogieNonlinearities& nonlinear = {});

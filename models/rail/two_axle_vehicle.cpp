@@ -12,29 +12,57 @@ namespace {
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // see wheelset.cpp
 }
 
+const std::vector<Field<TwoAxleVehicleParameters>>& two_axle_vehicle_fields() {
+  using P = TwoAxleVehicleParameters;
+  static const std::vector<Field<P>> f = {
+      {"conicity", "1", VDSIM_MEMBER(P, conicity), Check::positive, true,
+       "ALPHA, effective conicity α"},
+      {"spring_half_spacing", "m", VDSIM_MEMBER(P, spring_half_spacing), Check::positive, true,
+       "B, lateral half-spacing of the suspension springs"},
+      {"wheelset_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, wheelset_yaw_inertia), Check::positive,
+       true, "C, wheelset yaw inertia"},
+      {"body_cg_height", "m", VDSIM_MEMBER(P, body_cg_height), Check::finite, true,
+       "E, height of the body CG above the axle centreline"},
+      {"lateral_creep_coefficient", "N", VDSIM_MEMBER(P, lateral_creep_coefficient),
+       Check::positive, true, "FL, lateral creep coefficient fL per wheel"},
+      {"longitudinal_creep_coefficient", "N", VDSIM_MEMBER(P, longitudinal_creep_coefficient),
+       Check::positive, true, "FT, longitudinal creep coefficient fT per wheel"},
+      {"semi_wheelbase_factor", "1", VDSIM_MEMBER(P, semi_wheelbase_factor), Check::positive, true,
+       "H, h: the semi-wheelbase is h·l"},
+      {"body_roll_inertia", "kg*m^2", VDSIM_MEMBER(P, body_roll_inertia), Check::positive, true,
+       "I, body roll inertia"},
+      {"body_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, body_yaw_inertia), Check::positive, true,
+       "J, body yaw inertia"},
+      {"gravitational_yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, gravitational_yaw_stiffness),
+       Check::non_negative, true, "KA, gravitational yaw stiffness ka (destabilising)"},
+      {"gravitational_stiffness", "N/m", VDSIM_MEMBER(P, gravitational_stiffness),
+       Check::non_negative, true, "KG, lateral gravitational stiffness kg"},
+      {"contact_half_distance", "m", VDSIM_MEMBER(P, contact_half_distance), Check::positive, true,
+       "L, half distance between the contact points l"},
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::positive, true, "M, body mass"},
+      {"wheelset_mass", "kg", VDSIM_MEMBER(P, wheelset_mass), Check::positive, true,
+       "MS, wheelset mass m"},
+      {"rolling_radius", "m", VDSIM_MEMBER(P, rolling_radius), Check::positive, true,
+       "RO, rolling radius r0"},
+      {"longitudinal_damping", "N*s/m", VDSIM_MEMBER(P, longitudinal_damping), Check::non_negative,
+       false, "C1, longitudinal damping per spring"},
+      {"lateral_damping", "N*s/m", VDSIM_MEMBER(P, lateral_damping), Check::non_negative, false,
+       "C2, lateral damping per spring"},
+      {"vertical_damping", "N*s/m", VDSIM_MEMBER(P, vertical_damping), Check::non_negative, false,
+       "C3, vertical damping per spring"},
+      {"longitudinal_stiffness", "N/m", VDSIM_MEMBER(P, longitudinal_stiffness),
+       Check::non_negative, true, "K1, longitudinal stiffness per spring"},
+      {"lateral_stiffness", "N/m", VDSIM_MEMBER(P, lateral_stiffness), Check::non_negative, true,
+       "K2, lateral stiffness per spring"},
+      {"vertical_stiffness", "N/m", VDSIM_MEMBER(P, vertical_stiffness), Check::non_negative, true,
+       "K3, vertical stiffness per spring"},
+  };
+  return f;
+}
+
 std::vector<ParameterIssue> TwoAxleVehicleParameters::validate() const {
   std::vector<ParameterIssue> out;
-  require_positive(out, "conicity", conicity, "dimensionless");
-  require_positive(out, "spring_half_spacing", spring_half_spacing, "m");
-  require_positive(out, "wheelset_yaw_inertia", wheelset_yaw_inertia, "kg*m^2");
-  require_finite(out, "body_cg_height", body_cg_height, "m");
-  require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");
-  require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
-  require_positive(out, "semi_wheelbase_factor", semi_wheelbase_factor, "dimensionless");
-  require_positive(out, "body_roll_inertia", body_roll_inertia, "kg*m^2");
-  require_positive(out, "body_yaw_inertia", body_yaw_inertia, "kg*m^2");
-  require_non_negative(out, "gravitational_yaw_stiffness", gravitational_yaw_stiffness, "N*m/rad");
-  require_non_negative(out, "gravitational_stiffness", gravitational_stiffness, "N/m");
-  require_positive(out, "contact_half_distance", contact_half_distance, "m");
-  require_positive(out, "body_mass", body_mass, "kg");
-  require_positive(out, "wheelset_mass", wheelset_mass, "kg");
-  require_positive(out, "rolling_radius", rolling_radius, "m");
-  require_non_negative(out, "longitudinal_damping", longitudinal_damping, "N*s/m");
-  require_non_negative(out, "lateral_damping", lateral_damping, "N*s/m");
-  require_non_negative(out, "vertical_damping", vertical_damping, "N*s/m");
-  require_non_negative(out, "longitudinal_stiffness", longitudinal_stiffness, "N/m");
-  require_non_negative(out, "lateral_stiffness", lateral_stiffness, "N/m");
-  require_non_negative(out, "vertical_stiffness", vertical_stiffness, "N/m");
+  check_fields(two_axle_vehicle_fields(), *this, out);
   return out;
 }
 
@@ -84,15 +112,13 @@ WheelRailParameters wheel_rail_parameters(const TwoAxleVehicleParameters& p,
 
 TwoAxleVehicle::TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
                                const TwoAxleNonlinearities& nonlinear)
-    : Model(nonlinear.any() ? "two_axle_vehicle (nonlinear)" : "two_axle_vehicle", speed),
+    : Model(nonlinear.any() ? "two_axle_vehicle (nonlinear)" : "two_axle_vehicle", speed,
+            speed_need),
       p_(p),
       nl_(nonlinear),
       k_(p.totals()),
       wheel_rail_(wheel_rail_parameters(p, nonlinear)) {
   throw_if_invalid("two_axle_vehicle", p_.validate());
-  if (!(std::abs(speed) > 0.0) || !std::isfinite(speed))
-    throw Error("two_axle_vehicle: speed must be non-zero (creepages divide by it), got " +
-                std::to_string(speed));
   if (nl_.lateral_stop && !nl_.lateral_stop->table &&
       !(nl_.lateral_stop->gap > 0 && nl_.lateral_stop->stiffness > 0))
     throw Error("two_axle_vehicle: a lateral stop needs gap > 0 and stiffness > 0, or a table");

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 #include "models/rail/wheel_rail.hpp"
 
@@ -79,8 +80,13 @@ struct TwoAxleVehicleParameters {
   Totals totals() const;
 };
 
+// The schema of the parameters (POLY552 card names in the meanings), for the config reader,
+// `vdsim models` and validate().
+const std::vector<Field<TwoAxleVehicleParameters>>& two_axle_vehicle_fields();
+
 class TwoAxleVehicle final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive, "creepages divide by it"};
   TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
                  const TwoAxleNonlinearities& nonlinear = {});
   const TwoAxleVehicleParameters& parameters() const { return p_; }

@@ -13,22 +13,34 @@ namespace {
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;
 }  // namespace
 
-std::vector<ParameterIssue> validate_geometry(const ConicalWheelsetGeometry& g) {
-  std::vector<ParameterIssue> out;
-  require_positive(out, "rolling_radius", g.rolling_radius, "m");
-  require_positive(out, "contact_half_distance", g.contact_half_distance, "m");
-  require_positive(out, "conicity", g.conicity, "dimensionless");
-  return out;
+// The conical geometry's keys, shared by both wheelset structs (each has `geometry`).
+template <class P>
+std::vector<Field<P>> geometry_fields() {
+  return {
+      {"rolling_radius", "m", VDSIM_MEMBER(P, geometry.rolling_radius), Check::positive, true,
+       "r0, centred rolling radius"},
+      {"contact_half_distance", "m", VDSIM_MEMBER(P, geometry.contact_half_distance),
+       Check::positive, true, "l, half the lateral distance between the contact points"},
+      {"conicity", "1", VDSIM_MEMBER(P, geometry.conicity), Check::positive, true,
+       "α, effective conicity"},
+  };
+}
+
+const std::vector<Field<KinematicWheelsetParameters>>& kinematic_wheelset_fields() {
+  static const std::vector<Field<KinematicWheelsetParameters>> f =
+      geometry_fields<KinematicWheelsetParameters>();
+  return f;
 }
 
 std::vector<ParameterIssue> KinematicWheelsetParameters::validate() const {
-  return validate_geometry(geometry);
+  std::vector<ParameterIssue> out;
+  check_fields(kinematic_wheelset_fields(), *this, out);
+  return out;
 }
 
 KinematicWheelset::KinematicWheelset(const KinematicWheelsetParameters& p, double speed)
-    : Model("kinematic_wheelset", speed), p_(p) {
+    : Model("kinematic_wheelset", speed, speed_need), p_(p) {
   throw_if_invalid("kinematic_wheelset", p_.validate());
-  if (!std::isfinite(speed)) throw Error("kinematic_wheelset: speed must be finite");
   states().add("ws.y", "m", kLength, "wheelset lateral displacement");
   states().add("ws.psi", "rad", kAngle, "wheelset yaw angle");
   inputs().add({"ws.alignment", "m", "alignment", 0, 0.0});
@@ -65,14 +77,33 @@ void KinematicWheelset::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef 
   y[1] = -V * V * g.conicity * (x[0] - u[0]) / (g.rolling_radius * g.contact_half_distance);
 }
 
+std::vector<Field<WheelsetParameters>> wheelset_fields(bool suspended) {
+  using P = WheelsetParameters;
+  std::vector<Field<P>> f = geometry_fields<P>();
+  f.insert(
+      f.end(),
+      {
+          {"mass", "kg", VDSIM_MEMBER(P, mass), Check::positive, true, "m, wheelset mass"},
+          {"yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, yaw_inertia), Check::positive, true,
+           "C, wheelset yaw moment of inertia"},
+          {"lateral_creep_coefficient", "N", VDSIM_MEMBER(P, lateral_creep_coefficient),
+           Check::positive, true, "fL (f22), per wheel"},
+          {"longitudinal_creep_coefficient", "N", VDSIM_MEMBER(P, longitudinal_creep_coefficient),
+           Check::positive, true, "fT (f11), per wheel"},
+      });
+  if (suspended)
+    f.insert(f.end(), {
+                          {"lateral_stiffness", "N/m", VDSIM_MEMBER(P, lateral_stiffness),
+                           Check::non_negative, true, "k_y, lateral spring to the body"},
+                          {"yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, yaw_stiffness),
+                           Check::non_negative, true, "k_ψ, yaw spring to the body"},
+                      });
+  return f;
+}
+
 std::vector<ParameterIssue> WheelsetParameters::validate() const {
-  auto out = validate_geometry(geometry);
-  require_positive(out, "mass", mass, "kg");
-  require_positive(out, "yaw_inertia", yaw_inertia, "kg*m^2");
-  require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");
-  require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
-  require_non_negative(out, "lateral_stiffness", lateral_stiffness, "N/m");
-  require_non_negative(out, "yaw_stiffness", yaw_stiffness, "N*m/rad");
+  std::vector<ParameterIssue> out;
+  check_fields(wheelset_fields(true), *this, out);  // the isolated wheelset's springs are 0
   require_non_negative(out, "gravitational_stiffness", gravitational_stiffness, "N/m");
   return out;
 }
@@ -86,11 +117,8 @@ std::string wheelset_type(const WheelsetParameters& p, const WheelRailOptions& n
 }  // namespace
 
 Wheelset::Wheelset(const WheelsetParameters& p, double speed, const WheelRailOptions& nl)
-    : Model(wheelset_type(p, nl), speed), p_(p) {
+    : Model(wheelset_type(p, nl), speed, speed_need), p_(p) {
   throw_if_invalid(type_name(), p_.validate());
-  if (!(std::abs(speed) > 0.0) || !std::isfinite(speed))
-    throw Error(type_name() + ": speed must be non-zero (creepages divide by it), got " +
-                std::to_string(speed));
   if (nl.any()) {
     if (nl.track)
       throw Error(type_name() + ": track compliance is not offered for a single wheelset");

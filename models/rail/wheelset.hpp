@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 #include "models/rail/wheel_rail.hpp"
 
@@ -29,8 +30,12 @@ struct KinematicWheelsetParameters {
   std::vector<ParameterIssue> validate() const;
 };
 
+// The schema of the parameters, for the config reader, `vdsim models` and validate().
+const std::vector<Field<KinematicWheelsetParameters>>& kinematic_wheelset_fields();
+
 class KinematicWheelset final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::finite, ""};
   KinematicWheelset(const KinematicWheelsetParameters& p, double speed);
   const KinematicWheelsetParameters& parameters() const { return p_; }
   double kinematic_wavelength() const;  // m
@@ -69,8 +74,14 @@ struct WheelsetParameters {
   std::vector<ParameterIssue> validate() const;
 };
 
+// The schema of the config keys: the geometry, mass, inertia and creep coefficients, and with
+// `suspended` the two springs to the body (gravitational_stiffness is set by the nonlinear
+// options, not read). validate() checks every member.
+std::vector<Field<WheelsetParameters>> wheelset_fields(bool suspended);
+
 class Wheelset final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive, "creepages divide by it"};
   Wheelset(const WheelsetParameters& p, double speed, const WheelRailOptions& nonlinear = {});
   const WheelsetParameters& parameters() const { return p_; }
 
@@ -89,7 +100,5 @@ class Wheelset final : public Model {
   WheelsetParameters p_;
   std::optional<WheelRail> wheel_rail_;  // set for the nonlinear version
 };
-
-std::vector<ParameterIssue> validate_geometry(const ConicalWheelsetGeometry& g);
 
 }  // namespace vdsim::rail

@@ -92,25 +92,27 @@ FullCarParameters full_car_from_groups(const FullCarGroups& g, FullCarParameters
   return p;
 }
 
-const std::vector<FullCarField>& full_car_fields() {
-  static const std::vector<FullCarField> f = {
-      {"body_mass", "kg", &P::body_mass, true, "m2, car body mass"},
-      {"body_pitch_inertia", "kg*m^2", &P::body_pitch_inertia, true,
+const std::vector<Field<FullCarParameters>>& full_car_fields() {
+  static const std::vector<Field<P>> f = {
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::none, true, "m2, car body mass"},
+      {"body_pitch_inertia", "kg*m^2", VDSIM_MEMBER(P, body_pitch_inertia), Check::none, true,
        "I2, body pitch moment of inertia about its centre"},
-      {"truck_mass", "kg", &P::truck_mass, true, "m1, mass of one truck (bogie)"},
-      {"truck_pitch_inertia", "kg*m^2", &P::truck_pitch_inertia, true,
+      {"truck_mass", "kg", VDSIM_MEMBER(P, truck_mass), Check::none, true,
+       "m1, mass of one truck (bogie)"},
+      {"truck_pitch_inertia", "kg*m^2", VDSIM_MEMBER(P, truck_pitch_inertia), Check::none, true,
        "I1, pitch moment of inertia of one truck"},
-      {"primary_stiffness", "N/m", &P::primary_stiffness, true,
+      {"primary_stiffness", "N/m", VDSIM_MEMBER(P, primary_stiffness), Check::none, true,
        "k1, primary stiffness per truck (k1/2 at each axle)"},
-      {"primary_damping", "N*s/m", &P::primary_damping, false,
+      {"primary_damping", "N*s/m", VDSIM_MEMBER(P, primary_damping), Check::none, false,
        "c1, primary damping per truck (c1/2 at each axle; none in App. C)"},
-      {"secondary_stiffness", "N/m", &P::secondary_stiffness, true,
+      {"secondary_stiffness", "N/m", VDSIM_MEMBER(P, secondary_stiffness), Check::none, true,
        "k2, secondary stiffness per truck"},
-      {"secondary_damping", "N*s/m", &P::secondary_damping, false,
+      {"secondary_damping", "N*s/m", VDSIM_MEMBER(P, secondary_damping), Check::none, false,
        "c2, secondary damping per truck"},
-      {"truck_centre_distance", "m", &P::truck_centre_distance, true,
+      {"truck_centre_distance", "m", VDSIM_MEMBER(P, truck_centre_distance), Check::none, true,
        "L = 2a, distance between the truck centres"},
-      {"wheel_base", "m", &P::wheel_base, true, "l, axle spacing within a truck"},
+      {"wheel_base", "m", VDSIM_MEMBER(P, wheel_base), Check::none, true,
+       "l, axle spacing within a truck"},
   };
   return f;
 }
@@ -121,7 +123,8 @@ double FullCar::axle_offset(int j) const {
   return offsets[j];
 }
 
-FullCar::FullCar(const FullCarParameters& p, double speed) : Model("full_car", speed), p_(p) {
+FullCar::FullCar(const FullCarParameters& p, double speed)
+    : Model("full_car", speed, speed_need), p_(p) {
   throw_if_invalid("full_car", p_.validate());
   const double a = 0.5 * p_.truck_centre_distance, hl = 0.5 * p_.wheel_base;
 

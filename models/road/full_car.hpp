@@ -36,6 +36,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 
 namespace vdsim::road {
@@ -83,17 +84,12 @@ struct FullCarGroups {
 FullCarParameters full_car_from_groups(const FullCarGroups& groups, FullCarParameters base);
 
 // Numeric parameters by config key, SI unit and meaning (Weinstock's symbol first).
-struct FullCarField {
-  const char* key;
-  const char* unit;
-  double FullCarParameters::*member;
-  bool required;
-  const char* meaning;
-};
-const std::vector<FullCarField>& full_car_fields();
+const std::vector<Field<FullCarParameters>>& full_car_fields();
 
 class FullCar final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{
+      SpeedRule::positive, "the track profile reaches the axles offset/V after the first"};
   enum Coordinate { body_z = 0, body_pitch, truck1_z, truck1_pitch, truck2_z, truck2_pitch, n_q };
   static constexpr int num_axles = 4;
 

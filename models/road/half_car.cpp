@@ -87,29 +87,42 @@ std::vector<ParameterIssue> HalfCarNonlinearities::validate() const {
   return out;
 }
 
-const std::vector<HalfCarField>& half_car_fields() {
-  static const std::vector<HalfCarField> f = {
-      {"body_mass", "kg", &P::body_mass, true, "m, sprung (body) mass of the pitch-plane model"},
-      {"body_pitch_inertia", "kg*m^2", &P::body_pitch_inertia, true,
+const std::vector<Field<HalfCarParameters>>& half_car_fields() {
+  static const std::vector<Field<P>> f = {
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::none, true,
+       "m, sprung (body) mass of the pitch-plane model"},
+      {"body_pitch_inertia", "kg*m^2", VDSIM_MEMBER(P, body_pitch_inertia), Check::none, true,
        "I, body pitch moment of inertia about the CG"},
-      {"cg_to_front_axle", "m", &P::cg_to_front_axle, true, "a, CG to front axle"},
-      {"cg_to_rear_axle", "m", &P::cg_to_rear_axle, true, "b, CG to rear axle"},
-      {"front_unsprung_mass", "kg", &P::front_unsprung_mass, true, "mu_f, front unsprung mass"},
-      {"rear_unsprung_mass", "kg", &P::rear_unsprung_mass, true, "mu_r, rear unsprung mass"},
-      {"front_suspension_stiffness", "N/m", &P::front_suspension_stiffness, true, "ks_f"},
-      {"front_suspension_damping", "N*s/m", &P::front_suspension_damping, false, "cs_f"},
-      {"rear_suspension_stiffness", "N/m", &P::rear_suspension_stiffness, true, "ks_r"},
-      {"rear_suspension_damping", "N*s/m", &P::rear_suspension_damping, false, "cs_r"},
-      {"front_tyre_stiffness", "N/m", &P::front_tyre_stiffness, true, "kt_f"},
-      {"front_tyre_damping", "N*s/m", &P::front_tyre_damping, false, "ct_f"},
-      {"rear_tyre_stiffness", "N/m", &P::rear_tyre_stiffness, true, "kt_r"},
-      {"rear_tyre_damping", "N*s/m", &P::rear_tyre_damping, false, "ct_r"},
+      {"cg_to_front_axle", "m", VDSIM_MEMBER(P, cg_to_front_axle), Check::none, true,
+       "a, CG to front axle"},
+      {"cg_to_rear_axle", "m", VDSIM_MEMBER(P, cg_to_rear_axle), Check::none, true,
+       "b, CG to rear axle"},
+      {"front_unsprung_mass", "kg", VDSIM_MEMBER(P, front_unsprung_mass), Check::none, true,
+       "mu_f, front unsprung mass"},
+      {"rear_unsprung_mass", "kg", VDSIM_MEMBER(P, rear_unsprung_mass), Check::none, true,
+       "mu_r, rear unsprung mass"},
+      {"front_suspension_stiffness", "N/m", VDSIM_MEMBER(P, front_suspension_stiffness),
+       Check::none, true, "ks_f"},
+      {"front_suspension_damping", "N*s/m", VDSIM_MEMBER(P, front_suspension_damping), Check::none,
+       false, "cs_f"},
+      {"rear_suspension_stiffness", "N/m", VDSIM_MEMBER(P, rear_suspension_stiffness), Check::none,
+       true, "ks_r"},
+      {"rear_suspension_damping", "N*s/m", VDSIM_MEMBER(P, rear_suspension_damping), Check::none,
+       false, "cs_r"},
+      {"front_tyre_stiffness", "N/m", VDSIM_MEMBER(P, front_tyre_stiffness), Check::none, true,
+       "kt_f"},
+      {"front_tyre_damping", "N*s/m", VDSIM_MEMBER(P, front_tyre_damping), Check::none, false,
+       "ct_f"},
+      {"rear_tyre_stiffness", "N/m", VDSIM_MEMBER(P, rear_tyre_stiffness), Check::none, true,
+       "kt_r"},
+      {"rear_tyre_damping", "N*s/m", VDSIM_MEMBER(P, rear_tyre_damping), Check::none, false,
+       "ct_r"},
   };
   return f;
 }
 
 HalfCar::HalfCar(const HalfCarParameters& p, double speed, const HalfCarNonlinearities& nl)
-    : Model("half_car", speed), p_(p), nl_(nl) {
+    : Model("half_car", speed, speed_need), p_(p), nl_(nl) {
   auto issues = p_.validate();
   for (auto& i : nl_.validate()) issues.push_back(std::move(i));
   throw_if_invalid("half_car", issues);

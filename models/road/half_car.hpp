@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 #include "models/elements/contact.hpp"
 #include "models/elements/tyre.hpp"
@@ -101,17 +102,12 @@ struct HalfCarNonlinearities {
 };
 
 // Numeric parameters by config key, SI unit and meaning.
-struct HalfCarField {
-  const char* key;
-  const char* unit;
-  double HalfCarParameters::*member;
-  bool required;
-  const char* meaning;
-};
-const std::vector<HalfCarField>& half_car_fields();
+const std::vector<Field<HalfCarParameters>>& half_car_fields();
 
 class HalfCar final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive,
+                                        "the rear axle sees the road (a + b)/V after the front"};
   enum Coordinate { body_z = 0, body_pitch, front_axle_z, rear_axle_z, n_q };
   enum Axle { front = 0, rear = 1 };
 

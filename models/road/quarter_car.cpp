@@ -6,21 +6,32 @@
 
 namespace vdsim::road {
 
+const std::vector<Field<QuarterCarParameters>>& quarter_car_fields() {
+  using P = QuarterCarParameters;
+  static const std::vector<Field<P>> f = {
+      {"sprung_mass", "kg", VDSIM_MEMBER(P, sprung_mass), Check::positive, true, "ms, sprung mass"},
+      {"unsprung_mass", "kg", VDSIM_MEMBER(P, unsprung_mass), Check::positive, true,
+       "mu, unsprung mass"},
+      {"suspension_stiffness", "N/m", VDSIM_MEMBER(P, suspension_stiffness), Check::positive, true,
+       "ks"},
+      {"suspension_damping", "N*s/m", VDSIM_MEMBER(P, suspension_damping), Check::non_negative,
+       true, "cs"},
+      {"tyre_stiffness", "N/m", VDSIM_MEMBER(P, tyre_stiffness), Check::positive, true, "kt"},
+      {"tyre_damping", "N*s/m", VDSIM_MEMBER(P, tyre_damping), Check::non_negative, false, "ct"},
+  };
+  return f;
+}
+
 std::vector<ParameterIssue> QuarterCarParameters::validate() const {
   std::vector<ParameterIssue> out;
-  require_positive(out, "sprung_mass", sprung_mass, "kg");
-  require_positive(out, "unsprung_mass", unsprung_mass, "kg");
-  require_positive(out, "suspension_stiffness", suspension_stiffness, "N/m");
-  require_non_negative(out, "suspension_damping", suspension_damping, "N*s/m");
-  require_positive(out, "tyre_stiffness", tyre_stiffness, "N/m");
-  require_non_negative(out, "tyre_damping", tyre_damping, "N*s/m");
+  check_fields(quarter_car_fields(), *this, out);
   if (wheel_track != "left" && wheel_track != "right")
     out.push_back({"wheel_track", "must be left or right, got '" + wheel_track + "'"});
   return out;
 }
 
 QuarterCar::QuarterCar(const QuarterCarParameters& p, double speed, std::string type_name)
-    : Model(std::move(type_name), speed), p_(p) {
+    : Model(std::move(type_name), speed, speed_need), p_(p) {
   throw_if_invalid("quarter_car", p_.validate());
   // Scales: 1 mm displacements, 0.01 m/s velocities.
   states().add("body.z", "m", 1e-3, "sprung mass displacement from static equilibrium");

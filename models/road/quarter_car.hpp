@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 
 namespace vdsim::road {
@@ -26,8 +27,13 @@ struct QuarterCarParameters {
   std::vector<ParameterIssue> validate() const;
 };
 
+// The schema of the numeric parameters (wheel_track is read beside them), for the config
+// reader, `vdsim models` and validate().
+const std::vector<Field<QuarterCarParameters>>& quarter_car_fields();
+
 class QuarterCar final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::finite, ""};
   // `type_name` names the model in outputs and messages ("golden_car" for the ASTM E1926 car).
   QuarterCar(const QuarterCarParameters& p, double speed, std::string type_name = "quarter_car");
   const QuarterCarParameters& parameters() const { return p_; }

@@ -101,6 +101,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 
 namespace vdsim::road {
@@ -291,16 +292,11 @@ struct TractorSemitrailerStaticLoads {
 
 // Every numeric parameter by config key, with its SI unit and meaning (Chapman's symbol first),
 // in the order of the struct: for the config reader and `vdsim models`.
-struct TractorSemitrailerField {
-  const char* key;
-  const char* unit;
-  double TractorSemitrailerParameters::*member;
-  const char* meaning;
-};
-const std::vector<TractorSemitrailerField>& tractor_semitrailer_fields();
+const std::vector<Field<TractorSemitrailerParameters>>& tractor_semitrailer_fields();
 
 class TractorSemitrailer final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive, "the axle delays divide by it"};
   // Coordinate indices (DEFINE order); velocities follow at + num_coordinates.
   enum Coordinate {
     front_axle_z = 0,    // x1

@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "io/model_factory.hpp"
 #include "io/run_config.hpp"
 
 namespace vdsim::cli {
@@ -31,6 +32,14 @@ Command add_check_command(CLI::App& app) {
     fmt::print("  track: {}\n  integrator: {}\n  output: {}\n", rc.attributes.at("track"),
                rc.attributes.at("integrator_settings"), rc.output.file);
     if (o->verbose) {
+      // The registry's line of the type ("two_axle_vehicle (nonlinear)" is a two_axle_vehicle).
+      const std::string& name = rc.model->type_name();
+      if (const io::ModelTypeInfo* t = io::find_model_type(name.substr(0, name.find(' ')))) {
+        fmt::print("\nModel type {}: {}\n  speed: {}\n", t->name, t->summary,
+                   t->speed.rule == SpeedRule::positive
+                       ? std::string("must be positive (") + t->speed.why + ")"
+                       : std::string("any finite value"));
+      }
       fmt::print("\nResolved values (SI):\n");
       for (const auto& line : rc.resolved_parameters) fmt::print("  {}\n", line);
       const Model& m = *rc.model;

@@ -9,6 +9,22 @@
 
 namespace vdsim {
 
+std::string speed_problem(const SpeedNeed& need, double speed) {
+  std::ostringstream os;
+  os.precision(10);
+  if (!std::isfinite(speed))
+    os << "must be finite, got " << speed;
+  else if (need.rule == SpeedRule::positive && !(speed > 0.0))
+    os << "must be positive (" << need.why << "), got " << speed << " m/s";
+  return os.str();
+}
+
+Model::Model(std::string type_name, double speed, const SpeedNeed& need)
+    : Model(std::move(type_name), speed) {
+  const std::string problem = speed_problem(need, speed);
+  if (!problem.empty()) throw Error(type_name_ + ": speed " + problem);
+}
+
 Workspace::Workspace(const Model& model)
     : f0(model.num_states()),
       f1(model.num_states()),

@@ -38,6 +38,21 @@ class Workspace {
   std::vector<double> scratch;  // model-specific, sized by Model::scratch_size()
 };
 
+// What a model needs of its forward speed V. Each model class states it once (a static
+// `speed_need`), passes it to the Model constructor, which throws Error when the speed breaks it,
+// and the model registry (io/model_factory.cpp) lists it per type, so that a config's speed is
+// reported at its key.
+enum class SpeedRule {
+  finite,    // any finite V (0: standing still; the model does not divide by V)
+  positive,  // V > 0: creepages divide by V, or inputs reach rear axles offset/V later
+};
+struct SpeedNeed {
+  SpeedRule rule;
+  const char* why;  // for the message: what divides by V
+};
+// Empty when `speed` (m/s) meets the need, else what is wrong: "must be positive (<why>), got ...".
+std::string speed_problem(const SpeedNeed& need, double speed);
+
 // Closed-form critical-speed estimates a model may offer beside the eigenvalue analysis
 // (`vdsim modes` prints and tabulates them); empty for most models.
 struct CriticalSpeedEstimates {
@@ -89,6 +104,8 @@ class Model {
 
  protected:
   Model(std::string type_name, double speed) : type_name_(std::move(type_name)), speed_(speed) {}
+  // Throws Error "<type>: speed must be ..." when `speed` does not meet `need`.
+  Model(std::string type_name, double speed, const SpeedNeed& need);
 
   // Layout set-up, for constructors of concrete models.
   StateLayout& states() { return states_; }

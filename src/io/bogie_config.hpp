@@ -20,7 +20,7 @@
 #include <string>
 
 #include "io/config_node.hpp"
-#include "io/model_factory.hpp"
+#include "io/model_spec.hpp"
 
 namespace vdsim::io {
 

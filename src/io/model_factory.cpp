@@ -1,193 +1,48 @@
 #include "io/model_factory.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <functional>
 #include <set>
-#include <sstream>
 
 #include "analysis/iri.hpp"
 #include "io/bogie_config.hpp"
+#include "io/model_fields.hpp"
 #include "io/pitch_plane_config.hpp"
 #include "io/semitrailer_config.hpp"
 #include "io/wheel_rail_config.hpp"
 #include "models/elements/contact.hpp"
+#include "models/rail/bogie_vehicle.hpp"
 #include "models/rail/two_axle_vehicle.hpp"
 #include "models/rail/wheelset.hpp"
+#include "models/road/full_car.hpp"
+#include "models/road/half_car.hpp"
 #include "models/road/quarter_car.hpp"
+#include "models/road/tractor_semitrailer.hpp"
 
 namespace vdsim::io {
 
 namespace {
 
-template <class P>
-struct Field {
-  const char* key;
-  const char* unit;
-  std::function<double&(P&)> member;
-  bool required;
-  const char* meaning;
-};
-
-// Reads every field; returns the keys that could not be read (missing or invalid).
-template <class P>
-std::set<std::string> read_fields(ConfigNode& n, P& p, const std::vector<Field<P>>& fields) {
-  std::set<std::string> failed;
-  for (const auto& f : fields) {
-    const bool present = n.has(f.key);
-    const auto v = n.quantity(f.key, f.unit, f.required);
-    if (v)
-      f.member(p) = *v;
-    else if (present || f.required)
-      failed.insert(f.key);
-  }
-  return failed;
-}
-
-template <class P>
-std::string describe(const std::vector<Field<P>>& fields) {
-  std::ostringstream os;
-  for (const auto& f : fields)
-    os << "  " << f.key << " [" << f.unit << "]" << (f.required ? "" : " (optional, default 0)")
-       << ": " << f.meaning << "\n";
-  return os.str();
-}
-
 using rail::KinematicWheelsetParameters;
 using rail::TwoAxleVehicleParameters;
 using rail::WheelsetParameters;
 
-const std::vector<Field<KinematicWheelsetParameters>>& kinematic_fields() {
-  using P = KinematicWheelsetParameters;
-  static const std::vector<Field<P>> f = {
-      {"rolling_radius", "m", [](P& p) -> double& { return p.geometry.rolling_radius; }, true,
-       "r0, centred rolling radius"},
-      {"contact_half_distance", "m",
-       [](P& p) -> double& { return p.geometry.contact_half_distance; }, true,
-       "l, half the lateral distance between the contact points"},
-      {"conicity", "1", [](P& p) -> double& { return p.geometry.conicity; }, true,
-       "α, effective conicity"},
-  };
-  return f;
-}
-
-std::vector<Field<WheelsetParameters>> wheelset_fields(bool suspended) {
-  using P = WheelsetParameters;
-  std::vector<Field<P>> f = {
-      {"rolling_radius", "m", [](P& p) -> double& { return p.geometry.rolling_radius; }, true,
-       "r0, centred rolling radius"},
-      {"contact_half_distance", "m",
-       [](P& p) -> double& { return p.geometry.contact_half_distance; }, true,
-       "l, half the lateral distance between the contact points"},
-      {"conicity", "1", [](P& p) -> double& { return p.geometry.conicity; }, true,
-       "α, effective conicity"},
-      {"mass", "kg", [](P& p) -> double& { return p.mass; }, true, "m, wheelset mass"},
-      {"yaw_inertia", "kg*m^2", [](P& p) -> double& { return p.yaw_inertia; }, true,
-       "C, wheelset yaw moment of inertia"},
-      {"lateral_creep_coefficient", "N",
-       [](P& p) -> double& { return p.lateral_creep_coefficient; }, true, "fL (f22), per wheel"},
-      {"longitudinal_creep_coefficient", "N",
-       [](P& p) -> double& { return p.longitudinal_creep_coefficient; }, true,
-       "fT (f11), per wheel"},
-  };
-  if (suspended) {
-    f.push_back({"lateral_stiffness", "N/m", [](P& p) -> double& { return p.lateral_stiffness; },
-                 true, "k_y, lateral spring to the body"});
-    f.push_back({"yaw_stiffness", "N*m/rad", [](P& p) -> double& { return p.yaw_stiffness; }, true,
-                 "k_ψ, yaw spring to the body"});
-  }
-  return f;
-}
-
-const std::vector<Field<TwoAxleVehicleParameters>>& two_axle_fields() {
-  using P = TwoAxleVehicleParameters;
-#define VDSIM_FIELD(key, unit, member, req, meaning)                  \
-  {                                                                   \
-    key, unit, [](P& p) -> double& { return p.member; }, req, meaning \
-  }
-  static const std::vector<Field<P>> f = {
-      VDSIM_FIELD("conicity", "1", conicity, true, "ALPHA, effective conicity α"),
-      VDSIM_FIELD("spring_half_spacing", "m", spring_half_spacing, true,
-                  "B, lateral half-spacing of the suspension springs"),
-      VDSIM_FIELD("wheelset_yaw_inertia", "kg*m^2", wheelset_yaw_inertia, true,
-                  "C, wheelset yaw inertia"),
-      VDSIM_FIELD("body_cg_height", "m", body_cg_height, true,
-                  "E, height of the body CG above the axle centreline"),
-      VDSIM_FIELD("lateral_creep_coefficient", "N", lateral_creep_coefficient, true,
-                  "FL, lateral creep coefficient fL per wheel"),
-      VDSIM_FIELD("longitudinal_creep_coefficient", "N", longitudinal_creep_coefficient, true,
-                  "FT, longitudinal creep coefficient fT per wheel"),
-      VDSIM_FIELD("semi_wheelbase_factor", "1", semi_wheelbase_factor, true,
-                  "H, h: the semi-wheelbase is h·l"),
-      VDSIM_FIELD("body_roll_inertia", "kg*m^2", body_roll_inertia, true, "I, body roll inertia"),
-      VDSIM_FIELD("body_yaw_inertia", "kg*m^2", body_yaw_inertia, true, "J, body yaw inertia"),
-      VDSIM_FIELD("gravitational_yaw_stiffness", "N*m/rad", gravitational_yaw_stiffness, true,
-                  "KA, gravitational yaw stiffness ka (destabilising)"),
-      VDSIM_FIELD("gravitational_stiffness", "N/m", gravitational_stiffness, true,
-                  "KG, lateral gravitational stiffness kg"),
-      VDSIM_FIELD("contact_half_distance", "m", contact_half_distance, true,
-                  "L, half distance between the contact points l"),
-      VDSIM_FIELD("body_mass", "kg", body_mass, true, "M, body mass"),
-      VDSIM_FIELD("wheelset_mass", "kg", wheelset_mass, true, "MS, wheelset mass m"),
-      VDSIM_FIELD("rolling_radius", "m", rolling_radius, true, "RO, rolling radius r0"),
-      VDSIM_FIELD("longitudinal_damping", "N*s/m", longitudinal_damping, false,
-                  "C1, longitudinal damping per spring"),
-      VDSIM_FIELD("lateral_damping", "N*s/m", lateral_damping, false,
-                  "C2, lateral damping per spring"),
-      VDSIM_FIELD("vertical_damping", "N*s/m", vertical_damping, false,
-                  "C3, vertical damping per spring"),
-      VDSIM_FIELD("longitudinal_stiffness", "N/m", longitudinal_stiffness, true,
-                  "K1, longitudinal stiffness per spring"),
-      VDSIM_FIELD("lateral_stiffness", "N/m", lateral_stiffness, true,
-                  "K2, lateral stiffness per spring"),
-      VDSIM_FIELD("vertical_stiffness", "N/m", vertical_stiffness, true,
-                  "K3, vertical stiffness per spring"),
-  };
-#undef VDSIM_FIELD
-  return f;
-}
-
-const std::vector<Field<road::QuarterCarParameters>>& quarter_car_fields() {
-  using P = road::QuarterCarParameters;
-  static const std::vector<Field<P>> f = {
-      {"sprung_mass", "kg", [](P& p) -> double& { return p.sprung_mass; }, true, "ms, sprung mass"},
-      {"unsprung_mass", "kg", [](P& p) -> double& { return p.unsprung_mass; }, true,
-       "mu, unsprung mass"},
-      {"suspension_stiffness", "N/m", [](P& p) -> double& { return p.suspension_stiffness; }, true,
-       "ks"},
-      {"suspension_damping", "N*s/m", [](P& p) -> double& { return p.suspension_damping; }, true,
-       "cs"},
-      {"tyre_stiffness", "N/m", [](P& p) -> double& { return p.tyre_stiffness; }, true, "kt"},
-      {"tyre_damping", "N*s/m", [](P& p) -> double& { return p.tyre_damping; }, false, "ct"},
-  };
-  return f;
-}
-
-// Non-numeric parameters a struct may have, read before the numeric fields.
-template <class P>
-void read_extras(ConfigNode&, P&) {}
-template <>
-void read_extras(ConfigNode& n, road::QuarterCarParameters& p) {
-  p.wheel_track = n.string("wheel_track", false, {"left", "right"}).value_or("left");
-}
-
-// Reads the struct, reports its validate() issues at their keys, builds the model when clean.
-template <class P, class M>
-ModelSpec build(ConfigNode& params, const std::vector<Field<P>>& fields,
-                std::optional<double> speed) {
+// The types whose config is only their parameter schema: read, validate, build.
+template <class P, class M, const std::vector<Field<P>>& (*fields)()>
+ModelSpec read_schema_only(ConfigNode& model_node, ConfigNode& params,
+                           std::optional<double> speed) {
   P p;
   const std::size_t before = params.context().diagnostics().size();
-  read_extras(params, p);
-  const std::set<std::string> failed = read_fields(params, p, fields);
+  const std::set<std::string> failed = read_fields(params, p, fields());
   params.finish();
-  // The struct's own checks, except on fields already reported (they hold a placeholder 0).
-  for (const auto& issue : p.validate())
-    if (!failed.count(issue.key)) params.error_at(issue.key, issue.message);
-  if (params.context().diagnostics().size() != before || !speed) return {};
-  ModelSpec spec;
-  spec.model = std::make_unique<M>(p, *speed);
-  spec.at_speed = [p](double v) -> std::unique_ptr<Model> { return std::make_unique<M>(p, v); };
-  return spec;
+  model_node.finish();
+  report_issues(params, p.validate(), failed);
+  if (params.context().diagnostics().size() != before) return {};
+  return make_spec<M>(speed, p);
+}
+
+template <class P, const std::vector<Field<P>>& (*fields)()>
+std::string describe_schema() {
+  return describe_fields(fields());
 }
 
 // model.wheel_rail and model.suspension of the two-axle vehicle (its nonlinear version).
@@ -230,15 +85,13 @@ rail::TwoAxleNonlinearities read_two_axle_nonlinearities(ConfigNode& model_node,
 }
 
 // The wheelsets: parameters, then the optional `wheel_rail:` section (their nonlinear version).
-ModelSpec build_wheelset(ConfigNode& model_node, ConfigNode& params, bool suspended,
-                         std::optional<double> speed) {
+template <bool suspended>
+ModelSpec read_wheelset(ConfigNode& model_node, ConfigNode& params, std::optional<double> speed) {
   WheelsetParameters p;
   const std::size_t before = params.context().diagnostics().size();
-  const auto fields = wheelset_fields(suspended);
-  const std::set<std::string> failed = read_fields(params, p, fields);
+  const std::set<std::string> failed = read_fields(params, p, rail::wheelset_fields(suspended));
   params.finish();
-  for (const auto& issue : p.validate())
-    if (!failed.count(issue.key)) params.error_at(issue.key, issue.message);
+  report_issues(params, p.validate(), failed);
   rail::WheelRailOptions nl;
   if (auto wr = model_node.child("wheel_rail", false)) {
     nl = read_wheel_rail_options(*wr, {p.geometry.conicity, p.geometry.contact_half_distance,
@@ -248,32 +101,43 @@ ModelSpec build_wheelset(ConfigNode& model_node, ConfigNode& params, bool suspen
       wr->error_at("axle_load", "the nonlinear wheelset needs an axle load (N)");
   }
   model_node.finish();
-  if (params.context().diagnostics().size() != before || !speed) return {};
-  ModelSpec spec;
-  spec.model = std::make_unique<rail::Wheelset>(p, *speed, nl);
-  spec.at_speed = [p, nl](double v) -> std::unique_ptr<Model> {
-    return std::make_unique<rail::Wheelset>(p, v, nl);
-  };
-  return spec;
+  if (params.context().diagnostics().size() != before) return {};
+  return make_spec<rail::Wheelset>(speed, p, nl);
 }
 
-ModelSpec build_two_axle(ConfigNode& model_node, ConfigNode& params, std::optional<double> speed) {
-  using P = TwoAxleVehicleParameters;
-  P p;
+template <bool suspended>
+std::string describe_wheelset() {
+  return describe_fields(rail::wheelset_fields(suspended));
+}
+
+ModelSpec read_two_axle(ConfigNode& model_node, ConfigNode& params, std::optional<double> speed) {
+  TwoAxleVehicleParameters p;
   const std::size_t before = params.context().diagnostics().size();
-  const std::set<std::string> failed = read_fields(params, p, two_axle_fields());
+  const std::set<std::string> failed = read_fields(params, p, rail::two_axle_vehicle_fields());
   params.finish();
-  for (const auto& issue : p.validate())
-    if (!failed.count(issue.key)) params.error_at(issue.key, issue.message);
+  report_issues(params, p.validate(), failed);
   const rail::TwoAxleNonlinearities nl = read_two_axle_nonlinearities(model_node, p);
   model_node.finish();
-  if (params.context().diagnostics().size() != before || !speed) return {};
-  ModelSpec spec;
-  spec.model = std::make_unique<rail::TwoAxleVehicle>(p, *speed, nl);
-  spec.at_speed = [p, nl](double v) -> std::unique_ptr<Model> {
-    return std::make_unique<rail::TwoAxleVehicle>(p, v, nl);
-  };
-  return spec;
+  if (params.context().diagnostics().size() != before) return {};
+  return make_spec<rail::TwoAxleVehicle>(speed, p, nl);
+}
+
+ModelSpec read_quarter_car(ConfigNode& model_node, ConfigNode& params,
+                           std::optional<double> speed) {
+  road::QuarterCarParameters p;
+  const std::size_t before = params.context().diagnostics().size();
+  p.wheel_track = params.string("wheel_track", false, {"left", "right"}).value_or("left");
+  const std::set<std::string> failed = read_fields(params, p, road::quarter_car_fields());
+  params.finish();
+  model_node.finish();
+  report_issues(params, p.validate(), failed);
+  if (params.context().diagnostics().size() != before) return {};
+  return make_spec<road::QuarterCar>(speed, p, std::string("quarter_car"));
+}
+
+std::string describe_quarter_car() {
+  return describe_fields(road::quarter_car_fields()) +
+         "  wheel_track (optional, default left): road channel under the tyre, left or right\n";
 }
 
 // The IRI's Golden Car (ASTM E1926; analysis/iri.hpp) as a quarter car. The standard gives
@@ -294,108 +158,100 @@ road::QuarterCarParameters golden_car_parameters(double sprung_mass, const std::
 }
 
 // model: {type: golden_car, parameters: {sprung_mass, wheel_track}}; parameters optional.
-ModelSpec read_golden_car(ConfigNode& model_node, std::optional<double> speed) {
+ModelSpec read_golden_car(ConfigNode& model_node, ConfigNode& params, std::optional<double> speed) {
   const std::size_t before = model_node.context().diagnostics().size();
-  double ms = 1.0;
-  std::string track = "left";
-  if (auto params = model_node.child("parameters", false)) {
-    const auto m = params->quantity("sprung_mass", "kg", false);
-    if (m && !(*m > 0))
-      params->error_at("sprung_mass", "must be a positive mass (kg), got " + std::to_string(*m));
-    ms = m.value_or(1.0);
-    track = params->string("wheel_track", false, {"left", "right"}).value_or("left");
-    params->finish();
-  }
+  const auto m = params.quantity("sprung_mass", "kg", false);
+  if (m && !(*m > 0))
+    params.error_at("sprung_mass", "must be a positive mass (kg), got " + format_number(*m, 6));
+  const double ms = m.value_or(1.0);
+  const std::string track = params.string("wheel_track", false, {"left", "right"}).value_or("left");
+  params.finish();
   model_node.finish();
-  if (model_node.context().diagnostics().size() != before || !speed) return {};
-  const road::QuarterCarParameters p = golden_car_parameters(ms, track);
-  ModelSpec spec;
-  spec.model = std::make_unique<road::QuarterCar>(p, *speed, "golden_car");
-  spec.at_speed = [p](double v) -> std::unique_ptr<Model> {
-    return std::make_unique<road::QuarterCar>(p, v, "golden_car");
-  };
-  return spec;
+  if (model_node.context().diagnostics().size() != before) return {};
+  return make_spec<road::QuarterCar>(speed, golden_car_parameters(ms, track),
+                                     std::string("golden_car"));
+}
+
+std::string describe_golden_car() {
+  return "  sprung_mass [kg] (optional, default 1 kg): ms; the others follow from the "
+         "standard's\n"
+         "    ratios: unsprung 0.15 ms, ks 63.3 ms /s^2, cs 6.0 ms /s, kt 653 ms /s^2, no ct\n"
+         "  wheel_track (optional, default left): road channel under the tyre, left or right\n";
 }
 
 }  // namespace
 
 const std::vector<ModelTypeInfo>& model_types() {
+  using rail::KinematicWheelset;
   static const std::vector<ModelTypeInfo> types = {
-      {"kinematic_wheelset", "massless conical wheelset in pure rolling (Weinstock §2.2)", false},
-      {"isolated_wheelset", "wheelset with mass and yaw inertia, linear creep (2-38, 2-39)", true},
-      {"suspended_wheelset", "wheelset on lateral and yaw springs (2-92, 2-93)", true},
+      {"kinematic_wheelset", "massless conical wheelset in pure rolling (Weinstock §2.2)",
+       KinematicWheelset::speed_need, true,
+       read_schema_only<KinematicWheelsetParameters, KinematicWheelset,
+                        rail::kinematic_wheelset_fields>,
+       describe_schema<KinematicWheelsetParameters, rail::kinematic_wheelset_fields>},
+      {"isolated_wheelset", "wheelset with mass and yaw inertia, linear creep (2-38, 2-39)",
+       rail::Wheelset::speed_need, true, read_wheelset<false>, describe_wheelset<false>},
+      {"suspended_wheelset", "wheelset on lateral and yaw springs (2-92, 2-93)",
+       rail::Wheelset::speed_need, true, read_wheelset<true>, describe_wheelset<true>},
       {"two_axle_vehicle", "7-DOF two-axle vehicle, linear (Weinstock App. A eqs. 5-11; POLY552)",
-       true},
+       rail::TwoAxleVehicle::speed_need, true, read_two_axle,
+       describe_schema<TwoAxleVehicleParameters, rail::two_axle_vehicle_fields>},
       {"quarter_car", "linear quarter car (sprung + unsprung mass, tyre spring) on a road track",
-       false},
-      {"golden_car", "the IRI's Golden Car quarter car (ASTM E1926), per unit sprung mass", false},
+       road::QuarterCar::speed_need, true, read_quarter_car, describe_quarter_car},
+      {"golden_car", "the IRI's Golden Car quarter car (ASTM E1926), per unit sprung mass",
+       road::QuarterCar::speed_need, false, read_golden_car, describe_golden_car},
       {"tractor_semitrailer",
        "17-DOF tractor-semitrailer of Chapman 1971 (vertical, lateral, roll, pitch, yaw); linear, "
        "or with tyre lift-off, stops and leaf friction",
-       false},
+       road::TractorSemitrailer::speed_need, true, read_tractor_semitrailer,
+       describe_tractor_semitrailer_parameters},
       {"bogie_vehicle",
        "bogie passenger vehicle, 17-DOF lateral (Manchester vehicle 1 defaults), linear or "
        "nonlinear",
-       true},
+       rail::BogieVehicle::speed_need, true, read_bogie_vehicle, describe_bogie_vehicle_parameters},
       {"full_car",
        "rail car body bounce and pitch on two trucks over the vertical track profile (Weinstock "
        "App. C, eqs. C-1 to C-6), linear",
-       false},
+       road::FullCar::speed_need, true, read_full_car, describe_full_car_parameters},
       {"half_car",
        "pitch-plane road car: body bounce and pitch, front/rear unsprung masses, optional "
        "bump/rebound stops and tyre lift-off",
-       false},
+       road::HalfCar::speed_need, true, read_half_car, describe_half_car_parameters},
   };
   return types;
 }
 
+const ModelTypeInfo* find_model_type(const std::string& name) {
+  for (const auto& t : model_types())
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
 std::string describe_model_parameters(const std::string& type) {
-  if (type == "kinematic_wheelset") return describe(kinematic_fields());
-  if (type == "isolated_wheelset") return describe(wheelset_fields(false));
-  if (type == "suspended_wheelset") return describe(wheelset_fields(true));
-  if (type == "two_axle_vehicle") return describe(two_axle_fields());
-  if (type == "bogie_vehicle") return describe_bogie_vehicle_parameters();
-  if (type == "tractor_semitrailer") return describe_tractor_semitrailer_parameters();
-  if (type == "full_car") return describe_full_car_parameters();
-  if (type == "half_car") return describe_half_car_parameters();
-  if (type == "golden_car")
-    return "  sprung_mass [kg] (optional, default 1 kg): ms; the others follow from the "
-           "standard's\n"
-           "    ratios: unsprung 0.15 ms, ks 63.3 ms /s^2, cs 6.0 ms /s, kt 653 ms /s^2, no ct\n"
-           "  wheel_track (optional, default left): road channel under the tyre, left or right\n";
-  if (type == "quarter_car")
-    return describe(quarter_car_fields()) +
-           "  wheel_track (optional, default left): road channel under the tyre, left or right\n";
-  return "";
+  const ModelTypeInfo* t = find_model_type(type);
+  return t ? t->describe() : "";
 }
 
 ModelSpec read_model(ConfigNode& model_node, std::optional<double> speed) {
   std::vector<std::string> names;
   for (const auto& t : model_types()) names.push_back(t.name);
   const auto type = model_node.string("type", true, names);
-  if (type && *type == "golden_car") return read_golden_car(model_node, speed);
-  auto params = model_node.child("parameters", true);
-  // The rail vehicles have more sections (wheel_rail, suspension): their readers finish the node.
-  static const std::set<std::string> own_sections = {
-      "two_axle_vehicle",  "bogie_vehicle",      "tractor_semitrailer",
-      "isolated_wheelset", "suspended_wheelset", "full_car",
-      "half_car"};
-  if (!type || !own_sections.count(*type)) model_node.finish();
-  if (!type || !params) return {};
-  if (*type == "kinematic_wheelset")
-    return build<KinematicWheelsetParameters, rail::KinematicWheelset>(*params, kinematic_fields(),
-                                                                       speed);
-  if (*type == "isolated_wheelset") return build_wheelset(model_node, *params, false, speed);
-  if (*type == "suspended_wheelset") return build_wheelset(model_node, *params, true, speed);
-  if (*type == "two_axle_vehicle") return build_two_axle(model_node, *params, speed);
-  if (*type == "bogie_vehicle") return read_bogie_vehicle(model_node, *params, speed);
-  if (*type == "tractor_semitrailer") return read_tractor_semitrailer(model_node, *params, speed);
-  if (*type == "full_car") return read_full_car(model_node, *params, speed);
-  if (*type == "half_car") return read_half_car(model_node, *params, speed);
-  if (*type == "quarter_car")
-    return build<road::QuarterCarParameters, road::QuarterCar>(*params, quarter_car_fields(),
-                                                               speed);
-  return {};
+  const ModelTypeInfo* info = type ? find_model_type(*type) : nullptr;
+  auto params = model_node.child("parameters", !info || info->parameters_required);
+  if (!info) {
+    model_node.finish();
+    return {};
+  }
+  if (!params) {
+    if (info->parameters_required) {
+      model_node.finish();
+      return {};
+    }
+    // Optional parameters left out: read an empty section, so the defaults stand.
+    params.emplace(YAML::Node(YAML::NodeType::Map), model_node.key_path("parameters"),
+                   model_node.context());
+  }
+  return info->read(model_node, *params, speed);
 }
 
 }  // namespace vdsim::io

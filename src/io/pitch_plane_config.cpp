@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/format.hpp"
+#include "io/model_fields.hpp"
 #include "models/elements/contact.hpp"
 #include "models/road/full_car.hpp"
 #include "models/road/half_car.hpp"
@@ -73,14 +74,6 @@ void report(ConfigNode& params, const ParameterIssue& issue, const std::string& 
   params.error_at(issue.key, issue.message);
 }
 
-bool check_speed(ConfigNode& model_node, std::optional<double> speed, const char* type,
-                 const char* why) {
-  if (!speed) return false;
-  if (*speed > 0.0) return true;
-  model_node.error_at("type", std::string(type) + " needs a positive speed (" + why + ")");
-  return false;
-}
-
 std::optional<road::SuspensionStop> read_stop(ConfigNode& axle, const char* key) {
   auto st = axle.child(key, false);
   if (!st) return std::nullopt;
@@ -121,20 +114,14 @@ ModelSpec read_full_car(ConfigNode& model_node, ConfigNode& params, std::optiona
   FullCarParameters p;
   const std::size_t before = params.context().diagnostics().size();
   auto groups_node = model_node.child("weinstock_groups", false);
-  std::set<std::string> failed;
   for (const auto& f : road::full_car_fields()) {
-    if (groups_node && keys_from_groups().count(f.key)) {
-      if (params.has(f.key))
-        params.error_at(f.key, std::string("is given by model.weinstock_groups; remove ") + f.key +
-                                   " or the groups");
-      continue;
-    }
-    const bool present = params.has(f.key);
-    if (const auto v = params.quantity(f.key, f.unit, f.required))
-      p.*f.member = *v;
-    else if (present || f.required)
-      failed.insert(f.key);
+    if (groups_node && keys_from_groups().count(f.key) && params.has(f.key))
+      params.error_at(f.key, std::string("is given by model.weinstock_groups; remove ") + f.key +
+                                 " or the groups");
   }
+  std::set<std::string> failed =
+      read_fields(params, p, road::full_car_fields(),
+                  groups_node ? keys_from_groups() : std::set<std::string>{});
   std::vector<ConfigNode> point_nodes;
   p.floor_points = read_points<road::FloorPoint>(params, "floor_points", "ahead_of_centre",
                                                  &road::FloorPoint::ahead_of_centre, point_nodes);
@@ -170,28 +157,13 @@ ModelSpec read_full_car(ConfigNode& model_node, ConfigNode& params, std::optiona
   }
   model_node.finish();
   if (params.context().diagnostics().size() != before) return {};
-  if (!check_speed(model_node, speed, "full_car",
-                   "the track profile reaches the axles offset/V after the first"))
-    return {};
-  ModelSpec spec;
-  spec.model = std::make_unique<FullCar>(p, *speed);
-  spec.at_speed = [p](double v) -> std::unique_ptr<Model> {
-    return std::make_unique<FullCar>(p, v);
-  };
-  return spec;
+  return make_spec<FullCar>(speed, p);
 }
 
 ModelSpec read_half_car(ConfigNode& model_node, ConfigNode& params, std::optional<double> speed) {
   HalfCarParameters p;
   const std::size_t before = params.context().diagnostics().size();
-  std::set<std::string> failed;
-  for (const auto& f : road::half_car_fields()) {
-    const bool present = params.has(f.key);
-    if (const auto v = params.quantity(f.key, f.unit, f.required))
-      p.*f.member = *v;
-    else if (present || f.required)
-      failed.insert(f.key);
-  }
+  std::set<std::string> failed = read_fields(params, p, road::half_car_fields());
   {
     const bool present = params.has("gravity");
     if (const auto v = params.quantity("gravity", "m/s^2", false))
@@ -221,22 +193,12 @@ ModelSpec read_half_car(ConfigNode& model_node, ConfigNode& params, std::optiona
   nl.tyre_lift_off = model_node.boolean("tyre_lift_off", false).value_or(false);
   model_node.finish();
   if (params.context().diagnostics().size() != before) return {};
-  if (!check_speed(model_node, speed, "half_car",
-                   "the rear axle sees the road (a + b)/V after the front"))
-    return {};
-  ModelSpec spec;
-  spec.model = std::make_unique<HalfCar>(p, *speed, nl);
-  spec.at_speed = [p, nl](double v) -> std::unique_ptr<Model> {
-    return std::make_unique<HalfCar>(p, v, nl);
-  };
-  return spec;
+  return make_spec<HalfCar>(speed, p, nl);
 }
 
 std::string describe_full_car_parameters() {
   std::ostringstream os;
-  for (const auto& f : road::full_car_fields())
-    os << "  " << f.key << " [" << f.unit << "]" << (f.required ? "" : " (optional, default 0)")
-       << ": " << f.meaning << "\n";
+  os << describe_fields(road::full_car_fields());
   os << "  floor_points (optional): list of {name, ahead_of_centre [m]}, each an output "
         "<name>.accel_z (the body over each truck and at mid-car are always output)\n"
         "model.weinstock_groups (optional; replaces truck_mass, body_pitch_inertia, "
@@ -253,9 +215,7 @@ std::string describe_full_car_parameters() {
 
 std::string describe_half_car_parameters() {
   std::ostringstream os;
-  for (const auto& f : road::half_car_fields())
-    os << "  " << f.key << " [" << f.unit << "]" << (f.required ? "" : " (optional, default 0)")
-       << ": " << f.meaning << "\n";
+  os << describe_fields(road::half_car_fields());
   os << "  gravity [m/s^2] (optional, default 9.80665): for the static tyre loads\n"
         "  wheel_track (optional, default left): road channel under both tyres, left or right\n"
         "  points (optional): list of {name, ahead_of_cg [m]}, each an output <name>.accel_z "

@@ -104,14 +104,18 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   ModelAtSpeed model_at_speed;
   if (model_node) {
     const auto t = model_node->string("type", false);  // peeked; read_model checks it
-    bool needs_speed = true;
-    for (const auto& info : model_types())
-      if (t && info.name == *t) needs_speed = info.needs_speed;
-    if (speed && needs_speed && *speed == 0.0)
-      top.error_at("speed",
-                   "must be non-zero for a " + *t + " (creepages divide by the speed), got 0");
+    // The type's need of the speed (the registry's), reported at the speed's key; the model is
+    // then only checked, not built.
+    std::optional<double> model_speed = speed;
+    if (const ModelTypeInfo* info = t ? find_model_type(*t) : nullptr; info && speed) {
+      const std::string problem = speed_problem(info->speed, *speed);
+      if (!problem.empty()) {
+        top.error_at("speed", "a " + *t + "'s speed " + problem);
+        model_speed.reset();
+      }
+    }
     try {
-      ModelSpec spec = read_model(*model_node, speed);
+      ModelSpec spec = read_model(*model_node, model_speed);
       model = std::move(spec.model);
       model_at_speed = std::move(spec.at_speed);
     } catch (const Error& e) {

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "io/model_fields.hpp"
 #include "models/road/tractor_semitrailer.hpp"
 
 namespace vdsim::io {
@@ -62,18 +63,9 @@ ModelSpec read_tractor_semitrailer(ConfigNode& model_node, ConfigNode& params,
                                    std::optional<double> speed) {
   TractorSemitrailerParameters p;  // Figure 10 unless the config says otherwise
   const std::size_t before = params.context().diagnostics().size();
-  std::set<std::string> failed;
-  for (const auto& f : road::tractor_semitrailer_fields()) {
-    const bool present = params.has(f.key);
-    if (const auto v = params.quantity(f.key, f.unit, false))
-      p.*f.member = *v;
-    else if (present)
-      failed.insert(f.key);
-  }
+  const std::set<std::string> failed = read_fields(params, p, road::tractor_semitrailer_fields());
   params.finish();
-  // The struct's own checks, except on fields already reported.
-  for (const auto& issue : p.validate())
-    if (!failed.count(issue.key)) params.error_at(issue.key, issue.message);
+  report_issues(params, p.validate(), failed);
   // model.variant, in the style of the seed-program configs (program_config.hpp).
   if (const auto v = model_node.string("variant", false, {"intended", "as_run"}))
     p.variant = *v == "as_run" ? TractorSemitrailerParameters::Variant::as_run
@@ -81,18 +73,10 @@ ModelSpec read_tractor_semitrailer(ConfigNode& model_node, ConfigNode& params,
   TractorSemitrailerNonlinearities nl;
   if (auto nn = model_node.child("nonlinear", false)) read_nonlinear(*nn, nl);
   model_node.finish();
-  if (params.context().diagnostics().size() != before || !speed) return {};
-  if (!(*speed > 0.0)) {
-    // The axle delays (offset / V) need a forward speed; reported here rather than thrown by the
-    // constructor, so the message carries the config position.
-    model_node.error_at("type",
-                        "tractor_semitrailer needs a positive speed (the road reaches the "
-                        "rear axles offset/V later)");
-    return {};
-  }
+  if (params.context().diagnostics().size() != before) return {};
   ModelSpec spec;
   try {
-    spec.model = std::make_unique<TractorSemitrailer>(p, *speed, nl);
+    spec = make_spec<TractorSemitrailer>(speed, p, nl);
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {
@@ -121,19 +105,12 @@ ModelSpec read_tractor_semitrailer(ConfigNode& model_node, ConfigNode& params,
     params.error_at(at, e.what());
     return {};
   }
-  spec.at_speed = [p, nl](double v) -> std::unique_ptr<Model> {
-    return std::make_unique<TractorSemitrailer>(p, v, nl);
-  };
   return spec;
 }
 
 std::string describe_tractor_semitrailer_parameters() {
-  const TractorSemitrailerParameters defaults;
   std::ostringstream os;
-  os.precision(10);
-  for (const auto& f : road::tractor_semitrailer_fields())
-    os << "  " << f.key << " [" << f.unit << "] (optional, default " << defaults.*f.member
-       << "): " << f.meaning << "\n";
+  os << describe_fields(road::tractor_semitrailer_fields());
   os << "  (model.variant) intended | as_run (optional, default intended): as_run reproduces "
         "Chapman's program as it ran (MR = 0, an implicit INTEGER), which every printed figure "
         "belongs to; intended is MR = m6 m8/(m6 + m8)\n"

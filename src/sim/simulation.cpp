@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "integrators/rk4_integrator.hpp"
 
 namespace vdsim {
@@ -59,6 +60,11 @@ RunSummary simulate(const Model& model, const Excitation& excitation, ConstVecRe
                     RunDescription description, const std::atomic<bool>* interrupt,
                     const ProgressCallback& progress) {
   check_settings(settings);
+  // The speed has two copies: the model's (creepages, axle delays) and the excitation's (where
+  // on the track each input is read at time t). A run with two different speeds is meaningless.
+  if (excitation.speed() != model.speed())
+    throw Error(model.type_name() + " is built for " + format_number(model.speed()) +
+                " m/s but the excitation runs at " + format_number(excitation.speed()) + " m/s");
   if (x0.size() != model.num_states())
     throw Error("initial state has " + std::to_string(x0.size()) + " entries, the model " +
                 std::to_string(model.num_states()));

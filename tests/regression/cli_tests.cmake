@@ -30,6 +30,15 @@ vdsim_cli_test(cli.models_params RC 0 MATCH "lateral_damping \\[N\\*s/m\\]"
   COMMAND $<TARGET_FILE:vdsim> models two_axle_vehicle)
 vdsim_cli_test(cli.check_poly552 RC 0 MATCH "ok — two_axle_vehicle at 18.288 m/s"
   COMMAND $<TARGET_FILE:vdsim> check ${cfg}/weinstock/poly552_damped.yaml)
+# The speed rule (the model registry's, issue 11): a rail vehicle refuses a negative speed with
+# the key and the reason, before anything is built or written (exit 2).
+vdsim_cli_test(cli.run_negative_speed_rail RC 2
+  MATCH "speed: a two_axle_vehicle's speed must be positive \\(creepages divide by it\\), got -18.288 m/s"
+  COMMAND $<TARGET_FILE:vdsim> run ${cfg}/weinstock/poly552_damped.yaml "--set" "speed=-60 ft/s"
+          -o ${cli_out}/negative_speed.h5 --force)
+vdsim_cli_test(cli.check_verbose_registry RC 0 MATCH "Model type bogie_vehicle: bogie passenger"
+  "speed: must be positive \\(creepages divide by it\\)"
+  COMMAND $<TARGET_FILE:vdsim> check --verbose ${cfg}/manchester/vehicle1.yaml)
 
 # The main job: the shipped POLY552 config prints its summary and writes the file.
 vdsim_cli_test(cli.run_poly552 RC 0

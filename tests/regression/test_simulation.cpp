@@ -78,6 +78,34 @@ class FailsMidway final : public Model {
   }
 };
 
+// The model's speed and the excitation's are two copies: a run refuses them when they differ
+// (the excitation would read the track at V_e t while the creepages divide by V_m), and the
+// model base refuses a speed its type cannot take.
+TEST(Simulation, RefusesAnExcitationAtAnotherSpeed) {
+  const double V = 60 * test::ft;
+  rail::TwoAxleVehicle model(test::poly552(true), V);
+  Excitation track(V + 1.0);
+  SimulationSettings s;
+  s.t_end = 0.1;
+  const std::string path = temp_path("two_speeds.h5");
+  Hdf5Recorder rec(path);
+  try {
+    simulate(model, track, Vector::Zero(14), s, rec, {});
+    FAIL() << "two speeds accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("excitation runs at 19.288 m/s"), std::string::npos)
+        << e.what();
+  }
+  try {
+    rail::TwoAxleVehicle backwards(test::poly552(true), -V);
+    FAIL() << "negative speed accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("two_axle_vehicle: speed must be positive"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Simulation, FailedRunKeepsSamplesAndReason) {
   FailsMidway model;
   Excitation none(0.0);

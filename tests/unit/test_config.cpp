@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <regex>
+#include <set>
 
 #include "core/errors.hpp"
+#include "io/model_factory.hpp"
 #include "io/run_config.hpp"
 #include "models/rail/two_axle_vehicle.hpp"
 #include "support/compare.hpp"
@@ -141,7 +144,27 @@ speed: 0
 simulation: {duration: 1}
 )";
   const std::string e = errors_of(text);
-  EXPECT_NE(e.find("test.yaml:5:8: speed: must be non-zero"), std::string::npos) << e;
+  EXPECT_NE(e.find("test.yaml:5:8: speed: a isolated_wheelset's speed must be positive "
+                   "(creepages divide by it), got 0 m/s"),
+            std::string::npos)
+      << e;
+}
+
+// The model registry is the one list of types: every type has a summary and a description, and
+// the fuzz dictionary offers every type name (tests/fuzz/run_config.dict).
+TEST(Config, RegistryListsEveryTypeOnceAndTheFuzzDictionaryKnowsThem) {
+  std::ifstream in(std::string(VDSIM_SOURCE_DIR) + "/tests/fuzz/run_config.dict");
+  ASSERT_TRUE(in) << "no tests/fuzz/run_config.dict";
+  const std::string dict((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::set<std::string> seen;
+  for (const auto& t : io::model_types()) {
+    EXPECT_TRUE(seen.insert(t.name).second) << t.name << " listed twice";
+    EXPECT_FALSE(t.summary.empty()) << t.name;
+    EXPECT_FALSE(io::describe_model_parameters(t.name).empty()) << t.name;
+    EXPECT_NE(dict.find("\"" + t.name + "\""), std::string::npos)
+        << t.name << " is missing from tests/fuzz/run_config.dict";
+  }
+  EXPECT_EQ(io::describe_model_parameters("no_such_model"), "");
 }
 
 TEST(Config, OverridesApplyAndAreNamedInErrors) {

@@ -132,7 +132,7 @@ TEST(PitchPlaneConfig, HalfCarErrorsNameLineAndKey) {
   e = errors_of(replace(kHalf, "{name: seat, ahead_of_cg: \"0.3 m\"}", "{name: seat}"));
   EXPECT_HAS(e, "model.parameters.points[0].ahead_of_cg: missing required key");
   e = errors_of(replace(kHalf, "speed: \"36 km/h\"", "speed: 0"));
-  EXPECT_HAS(e, "model.type: half_car needs a positive speed");
+  EXPECT_HAS(e, "speed: a half_car's speed must be positive (the rear axle sees the road");
   e = errors_of(kHalf, {"model.parameters.wheel_track=center"});
   EXPECT_HAS(e, "wheel_track");
   EXPECT_HAS(e, "center");
