@@ -159,28 +159,25 @@ BodyBogieStop BodyBogieStop::manchester() {
 
 namespace {
 
-WheelRailParameters wheel_rail_parameters(const BogieVehicleParameters& p,
-                                          const BogieNonlinearities& nonlinear) {
-  const WheelRailOptions& nl = nonlinear.wheel_rail;
-  WheelRailParameters w;
-  w.contact_half_distance = p.contact_half_distance;
-  w.rolling_radius = p.rolling_radius;
-  w.axle_load = nl.axle_load > 0 ? nl.axle_load : p.static_axle_load();
-  w.friction_coefficient = nl.friction_coefficient;
-  // f23 = f33 = 0: the linear model has no spin terms (and Johnson–Vermeulen ignores spin).
-  w.creep.f11 = p.longitudinal_creep_coefficient;
-  w.creep.f22 = p.lateral_creep_coefficient;
-  w.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
-  w.creep_law = nl.creep_law ? nl.creep_law : std::make_shared<elements::LinearCreep>();
-  // kg = 0 lets the cone form 2αW/l from the axle load in use, which is the linear model's kg
-  // unless wheel_rail.axle_load overrides the static load.
-  w.geometry = nl.geometry ? nl.geometry
-                           : std::make_shared<elements::ConicalGeometry>(
-                                 p.conicity, p.contact_half_distance, p.gravitational_stiffness);
-  w.flange = nl.flange;
-  w.track = nl.track;
-  w.derailment_displacement = nl.derailment_displacement;
-  return w;
+// The four wheelsets' wheel/rail block; kg = 0 lets the cone form 2αW/l from the axle load in
+// use, which is the linear model's kg unless wheel_rail.axle_load overrides the static load.
+// Wheelsets 1…4 are 0, 2a, 2b, 2b + 2a behind the leading one.
+WheelsetAssembly wheelsets(const BogieVehicleParameters& p, const BogieNonlinearities& nl) {
+  LinearWheelRail lin;
+  lin.conicity = p.conicity;
+  lin.contact_half_distance = p.contact_half_distance;
+  lin.rolling_radius = p.rolling_radius;
+  lin.gravitational_stiffness = p.gravitational_stiffness;
+  lin.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
+  lin.longitudinal_creep_coefficient = p.longitudinal_creep_coefficient;
+  lin.lateral_creep_coefficient = p.lateral_creep_coefficient;
+  lin.static_axle_load = p.static_axle_load();
+  using V = BogieVehicle;
+  const double a = p.semi_wheelbase, b = p.bogie_centre_semi_distance;
+  return WheelsetAssembly(wheel_rail_parameters(lin, nl.wheel_rail), V::num_coordinates,
+                          {V::yw1, V::yw2, V::yw3, V::yw4},
+                          {V::psiw1, V::psiw2, V::psiw3, V::psiw4},
+                          {0.0, 2.0 * a, 2.0 * b, 2.0 * b + 2.0 * a});
 }
 
 std::string millimetres(double d) {
@@ -189,7 +186,6 @@ std::string millimetres(double d) {
   return buf;
 }
 
-const char* const kWheelsets[4] = {"ws1", "ws2", "ws3", "ws4"};
 const char* const kBogies[2] = {"bogie1", "bogie2"};
 
 }  // namespace
@@ -200,7 +196,7 @@ BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
       p_(p),
       nl_(nonlinear),
       k_(p.totals()),
-      wheel_rail_(wheel_rail_parameters(p, nonlinear)) {
+      wheelsets_(wheelsets(p, nonlinear)) {
   throw_if_invalid("bogie_vehicle", p_.validate());
   if (const auto& st = nl_.body_bogie_lateral_stop) {
     if (!st->displacement.empty() || !st->force.empty()) {
@@ -249,30 +245,12 @@ BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
     states().add(names[i], is_angle(i) ? "rad" : "m", is_angle(i) ? kAngle : kLength);
   for (int i = 0; i < num_coordinates; ++i)
     states().add(std::string(names[i]) + "_dot", is_angle(i) ? "rad/s" : "m/s", kRate);
-  track_base_ = 2 * num_coordinates;
-  for (const char* ws : kWheelsets) wheel_rail_.add_track_states(states(), ws);
-
-  // Wheelsets 1…4 are 0, 2a, 2b, 2b + 2a behind the leading one.
-  const double a = p_.semi_wheelbase, b = p_.bogie_centre_semi_distance;
-  const double offsets[4] = {0.0, 2.0 * a, 2.0 * b, 2.0 * b + 2.0 * a};
-  for (int j = 0; j < 4; ++j)
-    inputs().add({std::string(kWheelsets[j]) + ".alignment", "m", "alignment", 0, offsets[j]});
+  wheelsets_.add_track_states(states());
   // Rates: offered like the other rail models' (see the header: they do not enter).
+  wheelsets_.add_inputs(inputs());
   for (int j = 0; j < 4; ++j)
-    inputs().add(
-        {std::string(kWheelsets[j]) + ".alignment_rate", "m/s", "alignment", 1, offsets[j]});
-
-  for (const char* ws : kWheelsets) {
-    const std::string w(ws);
-    output_channels().add(w + ".creep_force_y", "N", 1e2, "net lateral creep force");
-    output_channels().add(w + ".creep_moment_z", "N*m", 1e2, "net creep yaw moment");
-    output_channels().add(w + ".suspension_deflection_y", "m", kLength,
-                          "primary lateral deflection y_j − y_b − x_j ψ_b − h_bp θ_b");
-    output_channels().add(w + ".accel_y", "m/s^2", 1e-2, "wheelset lateral acceleration");
-    if (nl_.any()) {
-      WheelRail::add_outputs(output_channels(), w);
-    }
-  }
+    wheelsets_.add_outputs(output_channels(), j, "net lateral creep force",
+                           "primary lateral deflection y_j − y_b − x_j ψ_b − h_bp θ_b", nl_.any());
   for (const char* bg : kBogies) {
     const std::string w(bg);
     output_channels().add(w + ".suspension_deflection_y", "m", kLength,
@@ -295,7 +273,7 @@ BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
         std::string("floor lateral acceleration (body frame, incl. g θ), ") + where);
 
   // Switching surfaces: the kinks of the flange dead band, leaving the rail, the stop kinks.
-  for (const char* ws : kWheelsets) wheel_rail_.add_events(events(), ws);
+  for (int j = 0; j < 4; ++j) wheelsets_.add_events(events(), j);
   for (const char* bg : kBogies) {
     const std::string w(bg);
     for (double d : stop_kinks_) {
@@ -338,7 +316,6 @@ BogieVehicle::Loads BogieVehicle::loads(ConstVecRef x, ConstVecRef u) const {
   auto q = [&](int i) { return x[i]; };
   auto qd = [&](int i) { return x[n + i]; };
   const double V = speed(), a = p_.semi_wheelbase, b = p_.bogie_centre_semi_distance;
-  const int nt = wheel_rail_.track_states();
   Loads L{};
   double Q[num_coordinates] = {};  // generalised forces
 
@@ -381,13 +358,10 @@ BogieVehicle::Loads BogieVehicle::loads(ConstVecRef x, ConstVecRef u) const {
     Q[bpsi[i]] -= xw[j] * F + M;
     Q[bth[i]] -= k_.h_bp * F;
 
-    WheelsetKinematics kin{q(wy[j]), q(wpsi[j]), qd(wy[j]), qd(wpsi[j]), u[j]};
-    wheel_rail_.read_track_states(x, track_base_ + j * nt, kin);
-    const WheelsetLoads w = wheel_rail_.loads(kin, V);
+    const WheelsetLoads w = wheelsets_.loads(x, u, j, V, L.track_dot[j]);
     L.ws[j] = w;
     Q[wy[j]] += F + w.lateral_force;
     Q[wpsi[j]] += M + w.yaw_moment;
-    wheel_rail_.track_derivatives(kin, w, L.track_dot[j]);
   }
 
   for (int k = 0; k < n; ++k) L.qdd[k] = Q[k] / mass_[k];
@@ -397,13 +371,12 @@ BogieVehicle::Loads BogieVehicle::loads(ConstVecRef x, ConstVecRef u) const {
 void BogieVehicle::do_derivatives(double, ConstVecRef x, ConstVecRef u, VecRef xdot,
                                   Workspace&) const {
   const Loads L = loads(x, u);
-  const int n = num_coordinates, nt = wheel_rail_.track_states();
+  const int n = num_coordinates;
   for (int i = 0; i < n; ++i) {
     xdot[i] = x[n + i];
     xdot[n + i] = L.qdd[i];
   }
-  for (int j = 0; j < 4; ++j)
-    for (int k = 0; k < nt; ++k) xdot[track_base_ + j * nt + k] = L.track_dot[j][k];
+  wheelsets_.write_track_derivatives(L.track_dot, xdot);
 }
 
 void BogieVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Workspace&) const {
@@ -411,16 +384,8 @@ void BogieVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Wo
   const int wy[4] = {yw1, yw2, yw3, yw4};
   const int by[2] = {yb1, yb2}, bpsi[2] = {psib1, psib2};
   int j = 0;
-  for (int k = 0; k < 4; ++k) {
-    const WheelsetLoads& w = L.ws[k];
-    y[j++] = w.creep_force_y;
-    y[j++] = w.creep_moment_z;
-    y[j++] = L.primary_deflection[k];
-    y[j++] = L.qdd[wy[k]];
-    if (nl_.any()) {
-      j = wheel_rail_.write_outputs(w, y, j);
-    }
-  }
+  for (int k = 0; k < 4; ++k)
+    j = wheelsets_.write_outputs(L.ws[k], L.primary_deflection[k], L.qdd[wy[k]], nl_.any(), y, j);
   for (int i = 0; i < 2; ++i) {
     y[j++] = L.secondary_deflection[i];
     y[j++] = x[bpsi[i]] - x[psic];
@@ -437,13 +402,8 @@ void BogieVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Wo
 
 void BogieVehicle::do_event_functions(double, ConstVecRef x, ConstVecRef u, VecRef g,
                                       Workspace&) const {
-  const int nt = wheel_rail_.track_states();
-  const int wy[4] = {yw1, yw2, yw3, yw4};
   int j = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double track = nt >= 1 ? x[track_base_ + k * nt] : 0.0;
-    j = wheel_rail_.write_events(x[wy[k]] - u[k] - track, g, j);
-  }
+  for (int k = 0; k < 4; ++k) j = wheelsets_.write_events(x, u, k, g, j);
   for (int i = 0; i < 2; ++i) {
     const double d = secondary_deflection(x, i, 0);
     for (double kink : stop_kinks_) {

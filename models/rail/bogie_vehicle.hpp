@@ -197,7 +197,7 @@ class BogieVehicle final : public Model {
                const BogieNonlinearities& nonlinear = {});
   const BogieVehicleParameters& parameters() const { return p_; }
   const BogieNonlinearities& nonlinearities() const { return nl_; }
-  const WheelRail& wheel_rail() const { return wheel_rail_; }
+  const WheelRail& wheel_rail() const { return wheelsets_.wheel_rail(); }
 
   // Indices of the coordinates; velocities follow at + num_coordinates.
   // clang-format off
@@ -227,11 +227,10 @@ class BogieVehicle final : public Model {
   BogieVehicleParameters p_;
   BogieNonlinearities nl_;
   BogieVehicleParameters::Totals k_;
-  WheelRail wheel_rail_;
+  WheelsetAssembly wheelsets_;
   std::optional<elements::DeadBandSpring> stop_dead_band_;
   std::shared_ptr<const elements::TabulatedStop> stop_table_;
-  std::vector<double> stop_kinks_;  // |d| where the stop law has a kink, m
-  int track_base_ = 2 * num_coordinates;
+  std::vector<double> stop_kinks_;     // |d| where the stop law has a kink, m
   double mass_[num_coordinates] = {};  // m_c, I_cz, I_cx, m_b, ... (diagonal mass matrix)
 };
 

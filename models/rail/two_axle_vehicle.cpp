@@ -86,26 +86,22 @@ namespace {
 
 constexpr double kGravity = 9.80665;  // m/s², standard gravity
 
-WheelRailParameters wheel_rail_parameters(const TwoAxleVehicleParameters& p,
-                                          const TwoAxleNonlinearities& nonlinear) {
-  const WheelRailOptions& nl = nonlinear.wheel_rail;
-  WheelRailParameters w;
-  w.contact_half_distance = p.contact_half_distance;
-  w.rolling_radius = p.rolling_radius;
-  // Static axle load: half the body and one wheelset (the seed model has no vertical dynamics).
-  w.axle_load = nl.axle_load > 0 ? nl.axle_load : (0.5 * p.body_mass + p.wheelset_mass) * kGravity;
-  w.friction_coefficient = nl.friction_coefficient;
-  w.creep.f11 = p.longitudinal_creep_coefficient;
-  w.creep.f22 = p.lateral_creep_coefficient;
-  w.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
-  w.creep_law = nl.creep_law ? nl.creep_law : std::make_shared<elements::LinearCreep>();
-  w.geometry = nl.geometry ? nl.geometry
-                           : std::make_shared<elements::ConicalGeometry>(
-                                 p.conicity, p.contact_half_distance, p.gravitational_stiffness);
-  w.flange = nl.flange;
-  w.track = nl.track;
-  w.derailment_displacement = nl.derailment_displacement;
-  return w;
+// The two wheelsets' wheel/rail block: the cards' linear data; the static axle load is half the
+// body and one wheelset (the seed model has no vertical dynamics).
+WheelsetAssembly wheelsets(const TwoAxleVehicleParameters& p, const TwoAxleNonlinearities& nl) {
+  LinearWheelRail lin;
+  lin.conicity = p.conicity;
+  lin.contact_half_distance = p.contact_half_distance;
+  lin.rolling_radius = p.rolling_radius;
+  lin.gravitational_stiffness = p.gravitational_stiffness;
+  lin.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
+  lin.longitudinal_creep_coefficient = p.longitudinal_creep_coefficient;
+  lin.lateral_creep_coefficient = p.lateral_creep_coefficient;
+  lin.static_axle_load = (0.5 * p.body_mass + p.wheelset_mass) * kGravity;
+  const double hl = p.semi_wheelbase_factor * p.contact_half_distance;
+  return WheelsetAssembly(wheel_rail_parameters(lin, nl.wheel_rail),
+                          TwoAxleVehicle::num_coordinates, {TwoAxleVehicle::y1, TwoAxleVehicle::y2},
+                          {TwoAxleVehicle::psi1, TwoAxleVehicle::psi2}, {0.0, 2.0 * hl});
 }
 
 }  // namespace
@@ -117,7 +113,7 @@ TwoAxleVehicle::TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
       p_(p),
       nl_(nonlinear),
       k_(p.totals()),
-      wheel_rail_(wheel_rail_parameters(p, nonlinear)) {
+      wheelsets_(wheelsets(p, nonlinear)) {
   throw_if_invalid("two_axle_vehicle", p_.validate());
   if (nl_.lateral_stop && !nl_.lateral_stop->table &&
       !(nl_.lateral_stop->gap > 0 && nl_.lateral_stop->stiffness > 0))
@@ -129,33 +125,25 @@ TwoAxleVehicle::TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
     states().add(names[i], is_angle[i] ? "rad" : "m", is_angle[i] ? kAngle : kLength);
   for (int i = 0; i < num_coordinates; ++i)
     states().add(std::string(names[i]) + "_dot", is_angle[i] ? "rad/s" : "m/s", kRate);
-  track_base_ = 2 * num_coordinates;
-  for (const char* ws : {"ws1", "ws2"}) wheel_rail_.add_track_states(states(), ws);
-  inputs().add({"ws1.alignment", "m", "alignment", 0, 0.0});
-  inputs().add({"ws2.alignment", "m", "alignment", 0, 2.0 * k_.hl});
+  wheelsets_.add_track_states(states());
   // Rates: see the note in wheelset.cpp; zero columns of B for this linear model.
-  inputs().add({"ws1.alignment_rate", "m/s", "alignment", 1, 0.0});
-  inputs().add({"ws2.alignment_rate", "m/s", "alignment", 1, 2.0 * k_.hl});
-  for (const char* ws : {"ws1", "ws2"}) {
-    const std::string w(ws);
-    output_channels().add(w + ".creep_force_y", "N", 1e2, "net lateral creep force −2fL(ẏ/V − ψ)");
-    output_channels().add(w + ".creep_moment_z", "N*m", 1e2, "net creep yaw moment");
-    output_channels().add(w + ".suspension_deflection_y", "m", kLength,
-                          "lateral deflection of the suspension y − y_a ∓ hl ψ_a − e θ");
-    output_channels().add(w + ".accel_y", "m/s^2", 1e-2, "wheelset lateral acceleration");
-    if (nl_.any()) {
-      WheelRail::add_outputs(output_channels(), w);
-      output_channels().add(w + ".stop_force", "N", 1e2, "lateral bump-stop force on the wheelset");
-    }
+  wheelsets_.add_inputs(inputs());
+  for (int k = 0; k < 2; ++k) {
+    wheelsets_.add_outputs(output_channels(), k, "net lateral creep force −2fL(ẏ/V − ψ)",
+                           "lateral deflection of the suspension y − y_a ∓ hl ψ_a − e θ",
+                           nl_.any());
+    if (nl_.any())
+      output_channels().add(WheelsetAssembly::name(k) + ".stop_force", "N", 1e2,
+                            "lateral bump-stop force on the wheelset");
   }
   output_channels().add("body.accel_y", "m/s^2", 1e-2, "body lateral acceleration at the CG");
   output_channels().add("body.accel_psi", "rad/s^2", 1e-2, "body yaw acceleration");
   output_channels().add("body.accel_theta", "rad/s^2", 1e-2, "body roll acceleration");
 
   // Switching surfaces: the kinks of the flange and stop dead bands, and leaving the rail.
-  for (const char* ws : {"ws1", "ws2"}) {
-    const std::string w(ws);
-    wheel_rail_.add_events(events(), w);
+  for (int k = 0; k < 2; ++k) {
+    const std::string w = WheelsetAssembly::name(k);
+    wheelsets_.add_events(events(), k);
     if (nl_.lateral_stop) {
       events().add(w + ".stop_left", "m", kLength, "suspension deflection − stop gap");
       events().add(w + ".stop_right", "m", kLength, "suspension deflection + stop gap");
@@ -182,7 +170,6 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
   auto q = [&](int i) { return x[i]; };
   auto qd = [&](int i) { return x[n + i]; };
   const double V = speed(), e = p_.body_cg_height, hl = k_.hl;
-  const int nt = wheel_rail_.track_states();
   Loads L{};
 
   // Lateral suspension deflections at the front (+hl) and rear (−hl) wheelsets and their rates.
@@ -201,9 +188,7 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
 
   const int wy[2] = {y1, y2}, wpsi[2] = {psi1, psi2};
   for (int k = 0; k < 2; ++k) {
-    WheelsetKinematics kin{q(wy[k]), q(wpsi[k]), qd(wy[k]), qd(wpsi[k]), u[k]};
-    wheel_rail_.read_track_states(x, track_base_ + k * nt, kin);
-    const WheelsetLoads w = wheel_rail_.loads(kin, V);
+    const WheelsetLoads w = wheelsets_.loads(x, u, k, V, L.track_dot[k]);
     L.ws[k] = w;
     // Eqs. (5)/(10): suspension and wheel/rail forces.
     L.qdd[wy[k]] = (Fs[k] + w.lateral_force) / p_.wheelset_mass;
@@ -211,7 +196,6 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
     const double Myaw =
         -k_.c_psi * (qd(wpsi[k]) - qd(psia)) - k_.k_psi * (q(wpsi[k]) - q(psia)) + w.yaw_moment;
     L.qdd[wpsi[k]] = Myaw / p_.wheelset_yaw_inertia;
-    wheel_rail_.track_derivatives(kin, w, L.track_dot[k]);
   }
 
   // Body, eqs. (7)–(9): the reactions of the lateral suspension act at ±hl and at height e.
@@ -231,13 +215,12 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
 void TwoAxleVehicle::do_derivatives(double, ConstVecRef x, ConstVecRef u, VecRef xdot,
                                     Workspace&) const {
   const Loads L = loads(x, u);
-  const int n = num_coordinates, nt = wheel_rail_.track_states();
+  const int n = num_coordinates;
   for (int i = 0; i < n; ++i) {
     xdot[i] = x[n + i];
     xdot[n + i] = L.qdd[i];
   }
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < nt; ++j) xdot[track_base_ + k * nt + j] = L.track_dot[k][j];
+  wheelsets_.write_track_derivatives(L.track_dot, xdot);
 }
 
 void TwoAxleVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Workspace&) const {
@@ -245,15 +228,8 @@ void TwoAxleVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, 
   const int wy[2] = {y1, y2};
   int j = 0;
   for (int k = 0; k < 2; ++k) {
-    const WheelsetLoads& w = L.ws[k];
-    y[j++] = w.creep_force_y;
-    y[j++] = w.creep_moment_z;
-    y[j++] = L.deflection[k];
-    y[j++] = L.qdd[wy[k]];
-    if (nl_.any()) {
-      j = wheel_rail_.write_outputs(w, y, j);
-      y[j++] = L.stop[k];
-    }
+    j = wheelsets_.write_outputs(L.ws[k], L.deflection[k], L.qdd[wy[k]], nl_.any(), y, j);
+    if (nl_.any()) y[j++] = L.stop[k];
   }
   y[j++] = L.qdd[ya];
   y[j++] = L.qdd[psia];
@@ -263,14 +239,11 @@ void TwoAxleVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, 
 void TwoAxleVehicle::do_event_functions(double, ConstVecRef x, ConstVecRef u, VecRef g,
                                         Workspace&) const {
   const double e = p_.body_cg_height, hl = k_.hl;
-  const int nt = wheel_rail_.track_states();
   const double d[2] = {x[y1] - x[ya] - hl * x[psia] - e * x[theta],
                        x[y2] - x[ya] + hl * x[psia] - e * x[theta]};
-  const int wy[2] = {y1, y2};
   int j = 0;
   for (int k = 0; k < 2; ++k) {
-    const double track = nt >= 1 ? x[track_base_ + k * nt] : 0.0;
-    j = wheel_rail_.write_events(x[wy[k]] - u[k] - track, g, j);
+    j = wheelsets_.write_events(x, u, k, g, j);
     if (nl_.lateral_stop) {
       const double gap =
           nl_.lateral_stop->table ? nl_.lateral_stop->table->gap() : nl_.lateral_stop->gap;

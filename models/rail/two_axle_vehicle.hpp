@@ -91,7 +91,7 @@ class TwoAxleVehicle final : public Model {
                  const TwoAxleNonlinearities& nonlinear = {});
   const TwoAxleVehicleParameters& parameters() const { return p_; }
   const TwoAxleNonlinearities& nonlinearities() const { return nl_; }
-  const WheelRail& wheel_rail() const { return wheel_rail_; }
+  const WheelRail& wheel_rail() const { return wheelsets_.wheel_rail(); }
 
   // Indices of the coordinates q = [y1, ψ1, ya, ψa, θ, y2, ψ2]; velocities follow at +7.
   enum Coordinate { y1 = 0, psi1, ya, psia, theta, y2, psi2, num_coordinates };
@@ -114,8 +114,7 @@ class TwoAxleVehicle final : public Model {
   TwoAxleVehicleParameters p_;
   TwoAxleNonlinearities nl_;
   TwoAxleVehicleParameters::Totals k_;
-  WheelRail wheel_rail_;
-  int track_base_ = 14;  // index of the first track state
+  WheelsetAssembly wheelsets_;
 };
 
 }  // namespace vdsim::rail

@@ -156,4 +156,98 @@ WheelsetLoads WheelRail::loads(const WheelsetKinematics& k, double V) const {
   return L;
 }
 
+WheelRailParameters wheel_rail_parameters(const LinearWheelRail& p, const WheelRailOptions& nl) {
+  WheelRailParameters w;
+  w.contact_half_distance = p.contact_half_distance;
+  w.rolling_radius = p.rolling_radius;
+  w.axle_load = nl.axle_load > 0 ? nl.axle_load : p.static_axle_load;
+  w.friction_coefficient = nl.friction_coefficient;
+  // f23 = f33 = 0: the linear models have no spin terms (and Johnson–Vermeulen ignores spin).
+  w.creep.f11 = p.longitudinal_creep_coefficient;
+  w.creep.f22 = p.lateral_creep_coefficient;
+  w.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
+  w.creep_law = nl.creep_law ? nl.creep_law : std::make_shared<elements::LinearCreep>();
+  // kg = 0 lets the cone form 2αW/l from the axle load in use.
+  w.geometry = nl.geometry ? nl.geometry
+                           : std::make_shared<elements::ConicalGeometry>(
+                                 p.conicity, p.contact_half_distance, p.gravitational_stiffness);
+  w.flange = nl.flange;
+  w.track = nl.track;
+  w.derailment_displacement = nl.derailment_displacement;
+  return w;
+}
+
+WheelsetAssembly::WheelsetAssembly(WheelRailParameters p, int num_coordinates, std::vector<int> y,
+                                   std::vector<int> psi, std::vector<double> offsets)
+    : wheel_rail_(std::move(p)),
+      n_q_(num_coordinates),
+      y_(std::move(y)),
+      psi_(std::move(psi)),
+      offsets_(std::move(offsets)) {
+  if (psi_.size() != y_.size() || offsets_.size() != y_.size())
+    throw Error("WheelsetAssembly: one lateral and yaw coordinate and offset per wheelset");
+}
+
+std::string WheelsetAssembly::name(int j) {
+  return "ws" + std::to_string(j + 1);
+}
+
+void WheelsetAssembly::add_track_states(StateLayout& states) const {
+  for (int j = 0; j < size(); ++j) wheel_rail_.add_track_states(states, name(j));
+}
+
+void WheelsetAssembly::add_inputs(InputLayout& inputs) const {
+  for (int j = 0; j < size(); ++j)
+    inputs.add({name(j) + ".alignment", "m", "alignment", 0, offsets_[j]});
+  for (int j = 0; j < size(); ++j)
+    inputs.add({name(j) + ".alignment_rate", "m/s", "alignment", 1, offsets_[j]});
+}
+
+void WheelsetAssembly::add_outputs(OutputLayout& outputs, int j,
+                                   const std::string& creep_force_meaning,
+                                   const std::string& deflection_meaning, bool nonlinear) const {
+  constexpr double kLength = 1e-3;  // as the vehicles' scales
+  const std::string w = name(j);
+  outputs.add(w + ".creep_force_y", "N", 1e2, creep_force_meaning);
+  outputs.add(w + ".creep_moment_z", "N*m", 1e2, "net creep yaw moment");
+  outputs.add(w + ".suspension_deflection_y", "m", kLength, deflection_meaning);
+  outputs.add(w + ".accel_y", "m/s^2", 1e-2, "wheelset lateral acceleration");
+  if (nonlinear) WheelRail::add_outputs(outputs, w);
+}
+
+int WheelsetAssembly::write_outputs(const WheelsetLoads& w, double deflection, double accel_y,
+                                    bool nonlinear, VecRef y, int k) const {
+  y[k++] = w.creep_force_y;
+  y[k++] = w.creep_moment_z;
+  y[k++] = deflection;
+  y[k++] = accel_y;
+  if (nonlinear) k = wheel_rail_.write_outputs(w, y, k);
+  return k;
+}
+
+void WheelsetAssembly::add_events(EventLayout& events, int j) const {
+  wheel_rail_.add_events(events, name(j));
+}
+
+int WheelsetAssembly::write_events(ConstVecRef x, ConstVecRef u, int j, VecRef g, int k) const {
+  const int nt = wheel_rail_.track_states();
+  const double track = nt >= 1 ? x[2 * n_q_ + j * nt] : 0.0;
+  return wheel_rail_.write_events(x[y_[j]] - u[j] - track, g, k);
+}
+
+WheelsetLoads WheelsetAssembly::loads(ConstVecRef x, ConstVecRef u, int j, double V,
+                                      double* track_dot) const {
+  WheelsetKinematics kin{x[y_[j]], x[psi_[j]], x[n_q_ + y_[j]], x[n_q_ + psi_[j]], u[j]};
+  wheel_rail_.read_track_states(x, 2 * n_q_ + j * wheel_rail_.track_states(), kin);
+  const WheelsetLoads w = wheel_rail_.loads(kin, V);
+  wheel_rail_.track_derivatives(kin, w, track_dot);
+  return w;
+}
+
+void WheelsetAssembly::write_track_derivatives(const double (*track_dot)[2], VecRef xdot) const {
+  const int nt = wheel_rail_.track_states();
+  for (int j = 0; j < size(); ++j)
+    for (int i = 0; i < nt; ++i) xdot[2 * n_q_ + j * nt + i] = track_dot[j][i];
+}
+
 }  // namespace vdsim::rail

@@ -124,4 +124,62 @@ class WheelRail {
   WheelRailParameters p_;
 };
 
+// The linear wheel/rail data of a rail vehicle: what every empty WheelRailOptions member falls
+// back to (linear Kalker creep, the conical geometry of the cards).
+struct LinearWheelRail {
+  double conicity = 0.0;                        // α
+  double contact_half_distance = 0.0;           // l, m
+  double rolling_radius = 0.0;                  // r0, m
+  double gravitational_stiffness = 0.0;         // kg of the cone, N/m (0: 2αW/l from the load)
+  double gravitational_yaw_stiffness = 0.0;     // ka, N m/rad
+  double longitudinal_creep_coefficient = 0.0;  // f11 per wheel, N
+  double lateral_creep_coefficient = 0.0;       // f22 per wheel, N (f23 = f33 = 0)
+  double static_axle_load = 0.0;                // W, N, unless the options give one
+};
+WheelRailParameters wheel_rail_parameters(const LinearWheelRail& linear,
+                                          const WheelRailOptions& options);
+
+// The wheel/rail block of a rail vehicle with n wheelsets ws1 … wsn (ws1 leading), assembled once
+// for every rail vehicle: per wheelset its kinematics from the vehicle's state, its loads
+// (WheelRail), its track states, alignment inputs, outputs and events.
+class WheelsetAssembly {
+ public:
+  // y[j], psi[j]: the indices of wheelset j's lateral and yaw coordinates among the vehicle's
+  // num_coordinates (velocities at + num_coordinates; the track states follow the velocities);
+  // offsets[j]: its distance behind ws1, m.
+  WheelsetAssembly(WheelRailParameters p, int num_coordinates, std::vector<int> y,
+                   std::vector<int> psi, std::vector<double> offsets);
+  int size() const { return static_cast<int>(y_.size()); }
+  const WheelRail& wheel_rail() const { return wheel_rail_; }
+  static std::string name(int j);  // "ws<j + 1>"
+
+  // The track states of every wheelset (after the vehicle's coordinates and velocities), then
+  // the inputs ws<j>.alignment and, after them, ws<j>.alignment_rate (offered like every rail
+  // model's; they do not enter: the rails do not move).
+  void add_track_states(StateLayout& states) const;
+  void add_inputs(InputLayout& inputs) const;
+  // Wheelset j's outputs: creep_force_y, creep_moment_z, suspension_deflection_y, accel_y and,
+  // when `nonlinear`, WheelRail's; write_outputs fills them in that order at y[k]…, returns
+  // the next index.
+  void add_outputs(OutputLayout& outputs, int j, const std::string& creep_force_meaning,
+                   const std::string& deflection_meaning, bool nonlinear) const;
+  int write_outputs(const WheelsetLoads& w, double deflection, double accel_y, bool nonlinear,
+                    VecRef y, int k) const;
+  // Wheelset j's flange and derailment events (WheelRail::add_events), and their values.
+  void add_events(EventLayout& events, int j) const;
+  int write_events(ConstVecRef x, ConstVecRef u, int j, VecRef g, int k) const;
+
+  // Wheelset j's loads at state x, inputs u (u[j]: its alignment); its track derivatives go to
+  // track_dot[0 … track_states − 1].
+  WheelsetLoads loads(ConstVecRef x, ConstVecRef u, int j, double speed, double* track_dot) const;
+  // xdot of every wheelset's track states from their track_dot rows.
+  void write_track_derivatives(const double (*track_dot)[2], VecRef xdot) const;
+
+ private:
+  WheelRail wheel_rail_;
+  int n_q_;
+  std::vector<int> y_, psi_;
+  std::vector<double> offsets_;
+};
+
 }  // namespace vdsim::rail

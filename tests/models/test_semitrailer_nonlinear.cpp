@@ -83,7 +83,7 @@ TEST(SemitrailerStaticLoads, TyreLoadsBalanceWeightAndMomentsForAsymmetricData) 
   for (int trial = 0; trial < 4; ++trial) {
     TractorSemitrailerParameters p;
     for (const auto& f : road::tractor_semitrailer_fields())
-      if (std::string(f.unit) != "N*s/m") p.*f.member *= U(rng);
+      if (std::string(f.unit) != "N*s/m") f.member(p) *= U(rng);
     p.tractor_cg_lateral_offset = 0.1 * S(rng);
     p.trailer_cg_lateral_offset = 0.1 * S(rng);
     const TractorSemitrailer m(p, kSpeed);

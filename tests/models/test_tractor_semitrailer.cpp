@@ -59,7 +59,7 @@ TractorSemitrailerParameters as_run() {
 
 TractorSemitrailerParameters without_damping(TractorSemitrailerParameters p) {
   for (const auto& f : road::tractor_semitrailer_fields())
-    if (std::string(f.unit) == "N*s/m") p.*f.member = 0.0;
+    if (std::string(f.unit) == "N*s/m") f.member(p) = 0.0;
   return p;
 }
 
@@ -322,10 +322,10 @@ TEST(TractorSemitrailerMatrices, RandomAsymmetricDataEqualsEnergyFunctions) {
   std::uniform_real_distribution<double> U(0.5, 1.5), S(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
     TractorSemitrailerParameters p;
-    for (const auto& f : road::tractor_semitrailer_fields()) p.*f.member *= U(rng);
+    for (const auto& f : road::tractor_semitrailer_fields()) f.member(p) *= U(rng);
     for (const auto& f : road::tractor_semitrailer_fields())
-      if (std::string(f.unit) == "N*s/m" && p.*f.member == 0.0)
-        p.*f.member = 0.1 * road::chapman_units::damping * U(rng);
+      if (std::string(f.unit) == "N*s/m" && f.member(p) == 0.0)
+        f.member(p) = 0.1 * road::chapman_units::damping * U(rng);
     p.tractor_cg_lateral_offset = 0.3 * S(rng);
     p.trailer_cg_lateral_offset = 0.3 * S(rng);
     auto prod = [&](double i1, double i2) { return 0.2 * S(rng) * std::sqrt(i1 * i2); };
