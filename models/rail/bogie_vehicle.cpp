@@ -163,15 +163,7 @@ namespace {
 // use, which is the linear model's kg unless wheel_rail.axle_load overrides the static load.
 // Wheelsets 1…4 are 0, 2a, 2b, 2b + 2a behind the leading one.
 WheelsetAssembly wheelsets(const BogieVehicleParameters& p, const BogieNonlinearities& nl) {
-  LinearWheelRail lin;
-  lin.conicity = p.conicity;
-  lin.contact_half_distance = p.contact_half_distance;
-  lin.rolling_radius = p.rolling_radius;
-  lin.gravitational_stiffness = p.gravitational_stiffness;
-  lin.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
-  lin.longitudinal_creep_coefficient = p.longitudinal_creep_coefficient;
-  lin.lateral_creep_coefficient = p.lateral_creep_coefficient;
-  lin.static_axle_load = p.static_axle_load();
+  const LinearWheelRail lin = linear_wheel_rail(p, p.static_axle_load());
   using V = BogieVehicle;
   const double a = p.semi_wheelbase, b = p.bogie_centre_semi_distance;
   return WheelsetAssembly(wheel_rail_parameters(lin, nl.wheel_rail), V::num_coordinates,

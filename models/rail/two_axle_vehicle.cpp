@@ -89,15 +89,8 @@ constexpr double kGravity = 9.80665;  // m/s², standard gravity
 // The two wheelsets' wheel/rail block: the cards' linear data; the static axle load is half the
 // body and one wheelset (the seed model has no vertical dynamics).
 WheelsetAssembly wheelsets(const TwoAxleVehicleParameters& p, const TwoAxleNonlinearities& nl) {
-  LinearWheelRail lin;
-  lin.conicity = p.conicity;
-  lin.contact_half_distance = p.contact_half_distance;
-  lin.rolling_radius = p.rolling_radius;
-  lin.gravitational_stiffness = p.gravitational_stiffness;
-  lin.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
-  lin.longitudinal_creep_coefficient = p.longitudinal_creep_coefficient;
-  lin.lateral_creep_coefficient = p.lateral_creep_coefficient;
-  lin.static_axle_load = (0.5 * p.body_mass + p.wheelset_mass) * kGravity;
+  const LinearWheelRail lin =
+      linear_wheel_rail(p, (0.5 * p.body_mass + p.wheelset_mass) * kGravity);
   const double hl = p.semi_wheelbase_factor * p.contact_half_distance;
   return WheelsetAssembly(wheel_rail_parameters(lin, nl.wheel_rail),
                           TwoAxleVehicle::num_coordinates, {TwoAxleVehicle::y1, TwoAxleVehicle::y2},

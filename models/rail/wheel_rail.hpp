@@ -138,6 +138,18 @@ struct LinearWheelRail {
 };
 WheelRailParameters wheel_rail_parameters(const LinearWheelRail& linear,
                                           const WheelRailOptions& options);
+// The linear data of a vehicle's parameter struct P, whose members carry these names.
+template <class P>
+LinearWheelRail linear_wheel_rail(const P& p, double static_axle_load) {
+  return {p.conicity,
+          p.contact_half_distance,
+          p.rolling_radius,
+          p.gravitational_stiffness,
+          p.gravitational_yaw_stiffness,
+          p.longitudinal_creep_coefficient,
+          p.lateral_creep_coefficient,
+          static_axle_load};
+}
 
 // The wheel/rail block of a rail vehicle with n wheelsets ws1 … wsn (ws1 leading), assembled once
 // for every rail vehicle: per wheelset its kinematics from the vehicle's state, its loads
