@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/model_fields.hpp"
+#include "io/stop_config.hpp"
 #include "io/wheel_rail_config.hpp"
 #include "models/elements/contact.hpp"
 #include "models/rail/bogie_vehicle.hpp"
@@ -16,59 +17,16 @@ namespace {
 
 using rail::BogieVehicleParameters;
 
-// model.suspension.lateral_stop: exactly one of {manchester: true}, {gap, stiffness}, {table}.
+// model.suspension.lateral_stop: {manchester: true}, {gap, stiffness} or {table} (io/stop_config).
 std::optional<rail::BodyBogieStop> read_lateral_stop(ConfigNode& st) {
-  const bool has_manchester = st.has("manchester");
-  const bool has_table = st.has("table");
-  const bool has_gap = st.has("gap"), has_stiffness = st.has("stiffness");  // both declared
-  const bool has_dead_band = has_gap || has_stiffness;
-  if (int(has_manchester) + int(has_table) + int(has_dead_band) != 1) {
-    st.error_at(has_table        ? "table"
-                : has_manchester ? "manchester"
-                                 : "gap",
-                "give exactly one of: manchester: true; gap and stiffness; a table "
-                "{displacement, force}");
-    st.finish();
-    return std::nullopt;
-  }
-  std::optional<rail::BodyBogieStop> out;
-  if (has_manchester) {
-    const auto m = st.boolean("manchester", true);
-    if (m && *m)
-      out = rail::BodyBogieStop::manchester();
-    else if (m)
-      st.error_at("manchester", "must be true (leave lateral_stop out for no stop)");
-  } else if (has_table) {
-    if (auto tb = st.child("table", true)) {
-      const auto d = tb->quantity_list("displacement", "m", true);
-      const auto f = tb->quantity_list("force", "N", true);
-      tb->finish();
-      if (d && f) {
-        try {
-          // Checked here so that a bad curve is reported at its key.
-          elements::TabulatedStop check(*d, *f, "suspension.lateral_stop.table");
-          rail::BodyBogieStop s;
-          s.displacement = *d;
-          s.force = *f;
-          out = s;
-        } catch (const Error& e) {
-          st.error_at("table", e.what());
-        }
-      }
-    }
-  } else {
-    rail::BodyBogieStop s;
-    const auto gap = st.quantity("gap", "m", true);
-    const auto k = st.quantity("stiffness", "N/m", true);
-    if (gap && !(*gap > 0)) st.error_at("gap", "must be > 0 m");
-    if (k && !(*k > 0)) st.error_at("stiffness", "must be > 0 N/m");
-    if (gap && k && *gap > 0 && *k > 0) {
-      s.gap = *gap;
-      s.stiffness = *k;
-      out = s;
-    }
-  }
-  st.finish();
+  const rail::BodyBogieStop m = rail::BodyBogieStop::manchester();
+  const auto s = read_stop(st, NamedStopCurve{"manchester", m.displacement, m.force});
+  if (!s) return std::nullopt;
+  rail::BodyBogieStop out;
+  out.gap = s->gap;
+  out.stiffness = s->stiffness;
+  out.displacement = s->displacement;
+  out.force = s->force;
   return out;
 }
 

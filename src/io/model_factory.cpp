@@ -8,6 +8,7 @@
 #include "io/model_fields.hpp"
 #include "io/pitch_plane_config.hpp"
 #include "io/semitrailer_config.hpp"
+#include "io/stop_config.hpp"
 #include "io/wheel_rail_config.hpp"
 #include "models/elements/contact.hpp"
 #include "models/rail/bogie_vehicle.hpp"
@@ -54,30 +55,13 @@ rail::TwoAxleNonlinearities read_two_axle_nonlinearities(ConfigNode& model_node,
         *wr, {p.conicity, p.contact_half_distance, p.rolling_radius, p.gravitational_stiffness});
   if (auto su = model_node.child("suspension", false)) {
     if (auto st = su->child("lateral_stop", false)) {
-      rail::LateralStop stop;
-      if (st->has("table")) {
-        if (auto tb = st->child("table", true)) {
-          const auto d = tb->quantity_list("displacement", "m", true);
-          const auto f = tb->quantity_list("force", "N", true);
-          tb->finish();
-          if (d && f) {
-            try {
-              stop.table = std::make_shared<elements::TabulatedStop>(
-                  *d, *f, "suspension.lateral_stop.table");
-            } catch (const Error& e) {
-              st->error_at("table", e.what());
-            }
-          }
-        }
-      } else {
-        stop.gap = st->quantity("gap", "m", true).value_or(NAN);
-        stop.stiffness = st->quantity("stiffness", "N/m", true).value_or(NAN);
-        if (!std::isnan(stop.gap) && !(stop.gap > 0)) st->error_at("gap", "must be > 0 m");
-        if (!std::isnan(stop.stiffness) && !(stop.stiffness > 0))
-          st->error_at("stiffness", "must be > 0 N/m");
+      if (const auto s = read_stop(*st)) {
+        rail::LateralStop stop;
+        stop.gap = s->gap;
+        stop.stiffness = s->stiffness;
+        stop.table = s->table;
+        nl.lateral_stop = stop;
       }
-      nl.lateral_stop = stop;
-      st->finish();
     }
     su->finish();
   }

@@ -8,6 +8,7 @@
 
 #include "core/format.hpp"
 #include "io/model_fields.hpp"
+#include "io/stop_config.hpp"
 #include "models/elements/contact.hpp"
 #include "models/road/full_car.hpp"
 #include "models/road/half_car.hpp"
@@ -74,38 +75,15 @@ void report(ConfigNode& params, const ParameterIssue& issue, const std::string& 
   params.error_at(issue.key, issue.message);
 }
 
-std::optional<road::SuspensionStop> read_stop(ConfigNode& axle, const char* key) {
+std::optional<road::SuspensionStop> read_axle_stop(ConfigNode& axle, const char* key) {
   auto st = axle.child(key, false);
   if (!st) return std::nullopt;
-  road::SuspensionStop s;
-  if (st->has("table")) {
-    for (const char* k : {"gap", "stiffness"})
-      if (st->has(k)) st->error_at(k, "give either a table or gap and stiffness, not both");
-    if (auto tb = st->child("table", true)) {
-      const auto d = tb->quantity_list("displacement", "m", true);
-      const auto f = tb->quantity_list("force", "N", true);
-      tb->finish();
-      if (d && f) {
-        try {
-          s.table = std::make_shared<elements::TabulatedStop>(*d, *f, st->key_path("table"));
-        } catch (const Error& e) {
-          st->error_at("table", e.what());
-        }
-      }
-    }
-  } else {
-    const auto gap = st->quantity("gap", "m", true);
-    const auto k = st->quantity("stiffness", "N/m", true);
-    if (gap && !(*gap > 0))
-      st->error_at("gap", "must be a positive travel beyond the static position (m), got " +
-                              format_number(*gap, 6));
-    if (k && !(*k > 0))
-      st->error_at("stiffness", "must be a positive stiffness (N/m), got " + format_number(*k, 6));
-    s.gap = gap.value_or(NAN);
-    s.stiffness = k.value_or(NAN);
-  }
-  st->finish();
-  return s;
+  const auto s = read_stop(*st);
+  road::SuspensionStop out;
+  out.gap = s ? s->gap : NAN;
+  out.stiffness = s ? s->stiffness : NAN;
+  if (s) out.table = s->table;
+  return out;
 }
 
 }  // namespace
@@ -184,8 +162,8 @@ ModelSpec read_half_car(ConfigNode& model_node, ConfigNode& params, std::optiona
       auto a = stops->child(axle, false);
       if (!a) continue;
       road::AxleStops& s = std::string(axle) == "front" ? nl.front : nl.rear;
-      s.bump = read_stop(*a, "bump");
-      s.rebound = read_stop(*a, "rebound");
+      s.bump = read_axle_stop(*a, "bump");
+      s.rebound = read_axle_stop(*a, "rebound");
       a->finish();
     }
     stops->finish();
