@@ -6,16 +6,15 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 
 namespace vdsim {
 
 namespace {
 
+// Numbers in messages: 10 significant digits.
 std::string num(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
+  return format_number(v, 10);
 }
 
 }  // namespace

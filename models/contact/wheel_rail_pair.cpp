@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "models/contact/hertz.hpp"
 #include "models/elements/creep.hpp"
 
@@ -27,11 +28,9 @@ constexpr double kCandidateWindow = 5e-4;
 // (flange root) would give an unbounded ellipse.
 constexpr double kMinCurvatureSum = 0.5;
 
+// Numbers in messages: 8 significant digits.
 std::string num(double v) {
-  std::ostringstream os;
-  os.precision(8);
-  os << v;
-  return os.str();
+  return format_number(v, 8);
 }
 
 }  // namespace

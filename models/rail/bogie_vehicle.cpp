@@ -14,45 +14,92 @@ namespace {
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // see wheelset.cpp
 constexpr double kGravity = 9.80665;                           // m/s², standard gravity
 
-void require_finite(std::vector<ParameterIssue>& out, const char* key, double v) {
-  if (!std::isfinite(v)) out.push_back({key, "must be a finite number (m)"});
-}
-
 }  // namespace
+
+const std::vector<Field<BogieVehicleParameters>>& bogie_vehicle_fields() {
+  using P = BogieVehicleParameters;
+  static const std::vector<Field<P>> f = {
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::positive, false, "m_c, car body mass"},
+      {"body_roll_inertia", "kg*m^2", VDSIM_MEMBER(P, body_roll_inertia), Check::positive, false,
+       "I_cx, car body roll inertia"},
+      {"body_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, body_yaw_inertia), Check::positive, false,
+       "I_cz, car body yaw inertia"},
+      {"bogie_mass", "kg", VDSIM_MEMBER(P, bogie_mass), Check::positive, false,
+       "m_b, bogie frame mass (each)"},
+      {"bogie_roll_inertia", "kg*m^2", VDSIM_MEMBER(P, bogie_roll_inertia), Check::positive, false,
+       "I_bx, bogie frame roll inertia"},
+      {"bogie_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, bogie_yaw_inertia), Check::positive, false,
+       "I_bz, bogie frame yaw inertia"},
+      {"wheelset_mass", "kg", VDSIM_MEMBER(P, wheelset_mass), Check::positive, false,
+       "m_w, wheelset mass (each)"},
+      {"wheelset_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, wheelset_yaw_inertia), Check::positive,
+       false, "I_wz, wheelset yaw inertia"},
+      {"primary_longitudinal_stiffness", "N/m", VDSIM_MEMBER(P, primary_longitudinal_stiffness),
+       Check::non_negative, false, "kx1 per axlebox (yaw stiffness 2 kx1 dp^2 per wheelset)"},
+      {"primary_lateral_stiffness", "N/m", VDSIM_MEMBER(P, primary_lateral_stiffness),
+       Check::non_negative, false, "ky1 per axlebox"},
+      {"primary_vertical_stiffness", "N/m", VDSIM_MEMBER(P, primary_vertical_stiffness),
+       Check::non_negative, false,
+       "kz1 per axlebox (bogie roll stiffness 2 kz1 dp^2 per wheelset)"},
+      {"primary_longitudinal_damping", "N*s/m", VDSIM_MEMBER(P, primary_longitudinal_damping),
+       Check::non_negative, false, "cx1 per axlebox"},
+      {"primary_lateral_damping", "N*s/m", VDSIM_MEMBER(P, primary_lateral_damping),
+       Check::non_negative, false, "cy1 per axlebox"},
+      {"primary_vertical_damping", "N*s/m", VDSIM_MEMBER(P, primary_vertical_damping),
+       Check::non_negative, false, "cz1 per axlebox"},
+      {"secondary_longitudinal_stiffness", "N/m", VDSIM_MEMBER(P, secondary_longitudinal_stiffness),
+       Check::non_negative, false, "kx2 per bogie side (yaw stiffness 2 kx2 ds^2 per bogie)"},
+      {"secondary_lateral_stiffness", "N/m", VDSIM_MEMBER(P, secondary_lateral_stiffness),
+       Check::non_negative, false, "ky2 per bogie side"},
+      {"secondary_vertical_stiffness", "N/m", VDSIM_MEMBER(P, secondary_vertical_stiffness),
+       Check::non_negative, false, "kz2 per bogie side (roll stiffness 2 kz2 ds^2 per bogie)"},
+      {"secondary_longitudinal_damping", "N*s/m", VDSIM_MEMBER(P, secondary_longitudinal_damping),
+       Check::non_negative, false, "cx2 per bogie side (yaw damping 2 cx2 ds^2)"},
+      {"secondary_lateral_damping", "N*s/m", VDSIM_MEMBER(P, secondary_lateral_damping),
+       Check::non_negative, false, "cy2 per bogie side"},
+      {"secondary_vertical_damping", "N*s/m", VDSIM_MEMBER(P, secondary_vertical_damping),
+       Check::non_negative, false, "cz2 per bogie side"},
+      {"secondary_yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, secondary_yaw_stiffness),
+       Check::non_negative, false, "kpsi2, the secondary spring's own yaw stiffness, per side"},
+      {"anti_roll_stiffness", "N*m/rad", VDSIM_MEMBER(P, anti_roll_stiffness), Check::non_negative,
+       false, "k_arb, anti-roll bar on the body-bogie roll, per bogie"},
+      {"rolling_radius", "m", VDSIM_MEMBER(P, rolling_radius), Check::positive, false,
+       "r0, also the axle (primary) height"},
+      {"contact_half_distance", "m", VDSIM_MEMBER(P, contact_half_distance), Check::positive, false,
+       "l, half the distance between the contact points"},
+      {"primary_lateral_semi_spacing", "m", VDSIM_MEMBER(P, primary_lateral_semi_spacing),
+       Check::positive, false, "dp, lateral semi-spacing of the axleboxes"},
+      {"secondary_lateral_semi_spacing", "m", VDSIM_MEMBER(P, secondary_lateral_semi_spacing),
+       Check::positive, false, "ds, lateral semi-spacing of the secondary springs"},
+      {"semi_wheelbase", "m", VDSIM_MEMBER(P, semi_wheelbase), Check::positive, false,
+       "a, half the bogie wheelbase"},
+      {"bogie_centre_semi_distance", "m", VDSIM_MEMBER(P, bogie_centre_semi_distance),
+       Check::positive, false, "b, half the distance between the bogie centres"},
+      {"body_cg_height", "m", VDSIM_MEMBER(P, body_cg_height), Check::finite, false,
+       "h_c, body CG above rail"},
+      {"secondary_height", "m", VDSIM_MEMBER(P, secondary_height), Check::finite, false,
+       "h_s, secondary suspension above rail"},
+      {"bogie_cg_height", "m", VDSIM_MEMBER(P, bogie_cg_height), Check::finite, false,
+       "h_b, bogie CG above rail"},
+      {"floor_height", "m", VDSIM_MEMBER(P, floor_height), Check::finite, false,
+       "floor points of the body.floor_*_accel_y outputs, above rail"},
+      {"conicity", "1", VDSIM_MEMBER(P, conicity), Check::non_negative, false,
+       "alpha, equivalent conicity"},
+      {"longitudinal_creep_coefficient", "N", VDSIM_MEMBER(P, longitudinal_creep_coefficient),
+       Check::positive, false, "f11 per wheel (Kalker)"},
+      {"lateral_creep_coefficient", "N", VDSIM_MEMBER(P, lateral_creep_coefficient),
+       Check::positive, false, "f22 per wheel (Kalker)"},
+      {"gravitational_stiffness", "N/m", VDSIM_MEMBER(P, gravitational_stiffness),
+       Check::non_negative, false, "kg; 0: 2 alpha W / l from the static axle load"},
+      {"gravitational_yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, gravitational_yaw_stiffness),
+       Check::non_negative, false, "ka, destabilising"},
+  };
+  return f;
+}
 
 std::vector<ParameterIssue> BogieVehicleParameters::validate() const {
   std::vector<ParameterIssue> out;
-  require_positive(out, "body_mass", body_mass, "kg");
-  require_positive(out, "body_roll_inertia", body_roll_inertia, "kg*m^2");
-  require_positive(out, "body_yaw_inertia", body_yaw_inertia, "kg*m^2");
-  require_positive(out, "bogie_mass", bogie_mass, "kg");
-  require_positive(out, "bogie_roll_inertia", bogie_roll_inertia, "kg*m^2");
-  require_positive(out, "bogie_yaw_inertia", bogie_yaw_inertia, "kg*m^2");
-  require_positive(out, "wheelset_mass", wheelset_mass, "kg");
-  require_positive(out, "wheelset_yaw_inertia", wheelset_yaw_inertia, "kg*m^2");
-  require_non_negative(out, "primary_longitudinal_stiffness", primary_longitudinal_stiffness,
-                       "N/m");
-  require_non_negative(out, "primary_lateral_stiffness", primary_lateral_stiffness, "N/m");
-  require_non_negative(out, "primary_vertical_stiffness", primary_vertical_stiffness, "N/m");
-  require_non_negative(out, "primary_longitudinal_damping", primary_longitudinal_damping, "N*s/m");
-  require_non_negative(out, "primary_lateral_damping", primary_lateral_damping, "N*s/m");
-  require_non_negative(out, "primary_vertical_damping", primary_vertical_damping, "N*s/m");
-  require_non_negative(out, "secondary_longitudinal_stiffness", secondary_longitudinal_stiffness,
-                       "N/m");
-  require_non_negative(out, "secondary_lateral_stiffness", secondary_lateral_stiffness, "N/m");
-  require_non_negative(out, "secondary_vertical_stiffness", secondary_vertical_stiffness, "N/m");
-  require_non_negative(out, "secondary_longitudinal_damping", secondary_longitudinal_damping,
-                       "N*s/m");
-  require_non_negative(out, "secondary_lateral_damping", secondary_lateral_damping, "N*s/m");
-  require_non_negative(out, "secondary_vertical_damping", secondary_vertical_damping, "N*s/m");
-  require_non_negative(out, "secondary_yaw_stiffness", secondary_yaw_stiffness, "N*m/rad");
-  require_non_negative(out, "anti_roll_stiffness", anti_roll_stiffness, "N*m/rad");
-  require_positive(out, "rolling_radius", rolling_radius, "m");
-  require_positive(out, "contact_half_distance", contact_half_distance, "m");
-  require_positive(out, "primary_lateral_semi_spacing", primary_lateral_semi_spacing, "m");
-  require_positive(out, "secondary_lateral_semi_spacing", secondary_lateral_semi_spacing, "m");
-  require_positive(out, "semi_wheelbase", semi_wheelbase, "m");
-  require_positive(out, "bogie_centre_semi_distance", bogie_centre_semi_distance, "m");
+  check_fields(bogie_vehicle_fields(), *this, out);
   // The two bogies must not overlap (the input offsets 2b and 2b + 2a must increase).
   if (semi_wheelbase > 0 && bogie_centre_semi_distance > 0 &&
       !(bogie_centre_semi_distance > semi_wheelbase)) {
@@ -61,15 +108,6 @@ std::vector<ParameterIssue> BogieVehicleParameters::validate() const {
        << bogie_centre_semi_distance;
     out.push_back({"bogie_centre_semi_distance", os.str()});
   }
-  require_finite(out, "body_cg_height", body_cg_height);
-  require_finite(out, "secondary_height", secondary_height);
-  require_finite(out, "bogie_cg_height", bogie_cg_height);
-  require_finite(out, "floor_height", floor_height);
-  require_non_negative(out, "conicity", conicity, "dimensionless");
-  require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
-  require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");
-  require_non_negative(out, "gravitational_stiffness", gravitational_stiffness, "N/m");
-  require_non_negative(out, "gravitational_yaw_stiffness", gravitational_yaw_stiffness, "N*m/rad");
   return out;
 }
 
@@ -121,28 +159,17 @@ BodyBogieStop BodyBogieStop::manchester() {
 
 namespace {
 
-WheelRailParameters wheel_rail_parameters(const BogieVehicleParameters& p,
-                                          const BogieNonlinearities& nonlinear) {
-  const WheelRailOptions& nl = nonlinear.wheel_rail;
-  WheelRailParameters w;
-  w.contact_half_distance = p.contact_half_distance;
-  w.rolling_radius = p.rolling_radius;
-  w.axle_load = nl.axle_load > 0 ? nl.axle_load : p.static_axle_load();
-  w.friction_coefficient = nl.friction_coefficient;
-  // f23 = f33 = 0: the linear model has no spin terms (and Johnson–Vermeulen ignores spin).
-  w.creep.f11 = p.longitudinal_creep_coefficient;
-  w.creep.f22 = p.lateral_creep_coefficient;
-  w.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
-  w.creep_law = nl.creep_law ? nl.creep_law : std::make_shared<elements::LinearCreep>();
-  // kg = 0 lets the cone form 2αW/l from the axle load in use, which is the linear model's kg
-  // unless wheel_rail.axle_load overrides the static load.
-  w.geometry = nl.geometry ? nl.geometry
-                           : std::make_shared<elements::ConicalGeometry>(
-                                 p.conicity, p.contact_half_distance, p.gravitational_stiffness);
-  w.flange = nl.flange;
-  w.track = nl.track;
-  w.derailment_displacement = nl.derailment_displacement;
-  return w;
+// The four wheelsets' wheel/rail block; kg = 0 lets the cone form 2αW/l from the axle load in
+// use, which is the linear model's kg unless wheel_rail.axle_load overrides the static load.
+// Wheelsets 1…4 are 0, 2a, 2b, 2b + 2a behind the leading one.
+WheelsetAssembly wheelsets(const BogieVehicleParameters& p, const BogieNonlinearities& nl) {
+  const LinearWheelRail lin = linear_wheel_rail(p, p.static_axle_load());
+  using V = BogieVehicle;
+  const double a = p.semi_wheelbase, b = p.bogie_centre_semi_distance;
+  return WheelsetAssembly(wheel_rail_parameters(lin, nl.wheel_rail), V::num_coordinates,
+                          {V::yw1, V::yw2, V::yw3, V::yw4},
+                          {V::psiw1, V::psiw2, V::psiw3, V::psiw4},
+                          {0.0, 2.0 * a, 2.0 * b, 2.0 * b + 2.0 * a});
 }
 
 std::string millimetres(double d) {
@@ -151,22 +178,18 @@ std::string millimetres(double d) {
   return buf;
 }
 
-const char* const kWheelsets[4] = {"ws1", "ws2", "ws3", "ws4"};
 const char* const kBogies[2] = {"bogie1", "bogie2"};
 
 }  // namespace
 
 BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
                            const BogieNonlinearities& nonlinear)
-    : Model(nonlinear.any() ? "bogie_vehicle (nonlinear)" : "bogie_vehicle", speed),
+    : Model(nonlinear.any() ? "bogie_vehicle (nonlinear)" : "bogie_vehicle", speed, speed_need),
       p_(p),
       nl_(nonlinear),
       k_(p.totals()),
-      wheel_rail_(wheel_rail_parameters(p, nonlinear)) {
+      wheelsets_(wheelsets(p, nonlinear)) {
   throw_if_invalid("bogie_vehicle", p_.validate());
-  if (!(std::abs(speed) > 0.0) || !std::isfinite(speed))
-    throw Error("bogie_vehicle: speed must be non-zero (creepages divide by it), got " +
-                std::to_string(speed));
   if (const auto& st = nl_.body_bogie_lateral_stop) {
     if (!st->displacement.empty() || !st->force.empty()) {
       stop_table_ = std::make_shared<elements::TabulatedStop>(st->displacement, st->force,
@@ -214,30 +237,12 @@ BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
     states().add(names[i], is_angle(i) ? "rad" : "m", is_angle(i) ? kAngle : kLength);
   for (int i = 0; i < num_coordinates; ++i)
     states().add(std::string(names[i]) + "_dot", is_angle(i) ? "rad/s" : "m/s", kRate);
-  track_base_ = 2 * num_coordinates;
-  for (const char* ws : kWheelsets) wheel_rail_.add_track_states(states(), ws);
-
-  // Wheelsets 1…4 are 0, 2a, 2b, 2b + 2a behind the leading one.
-  const double a = p_.semi_wheelbase, b = p_.bogie_centre_semi_distance;
-  const double offsets[4] = {0.0, 2.0 * a, 2.0 * b, 2.0 * b + 2.0 * a};
-  for (int j = 0; j < 4; ++j)
-    inputs().add({std::string(kWheelsets[j]) + ".alignment", "m", "alignment", 0, offsets[j]});
+  wheelsets_.add_track_states(states());
   // Rates: offered like the other rail models' (see the header: they do not enter).
+  wheelsets_.add_inputs(inputs());
   for (int j = 0; j < 4; ++j)
-    inputs().add(
-        {std::string(kWheelsets[j]) + ".alignment_rate", "m/s", "alignment", 1, offsets[j]});
-
-  for (const char* ws : kWheelsets) {
-    const std::string w(ws);
-    output_channels().add(w + ".creep_force_y", "N", 1e2, "net lateral creep force");
-    output_channels().add(w + ".creep_moment_z", "N*m", 1e2, "net creep yaw moment");
-    output_channels().add(w + ".suspension_deflection_y", "m", kLength,
-                          "primary lateral deflection y_j − y_b − x_j ψ_b − h_bp θ_b");
-    output_channels().add(w + ".accel_y", "m/s^2", 1e-2, "wheelset lateral acceleration");
-    if (nl_.any()) {
-      WheelRail::add_outputs(output_channels(), w);
-    }
-  }
+    wheelsets_.add_outputs(output_channels(), j, "net lateral creep force",
+                           "primary lateral deflection y_j − y_b − x_j ψ_b − h_bp θ_b", nl_.any());
   for (const char* bg : kBogies) {
     const std::string w(bg);
     output_channels().add(w + ".suspension_deflection_y", "m", kLength,
@@ -260,7 +265,7 @@ BogieVehicle::BogieVehicle(const BogieVehicleParameters& p, double speed,
         std::string("floor lateral acceleration (body frame, incl. g θ), ") + where);
 
   // Switching surfaces: the kinks of the flange dead band, leaving the rail, the stop kinks.
-  for (const char* ws : kWheelsets) wheel_rail_.add_events(events(), ws);
+  for (int j = 0; j < 4; ++j) wheelsets_.add_events(events(), j);
   for (const char* bg : kBogies) {
     const std::string w(bg);
     for (double d : stop_kinks_) {
@@ -303,7 +308,6 @@ BogieVehicle::Loads BogieVehicle::loads(ConstVecRef x, ConstVecRef u) const {
   auto q = [&](int i) { return x[i]; };
   auto qd = [&](int i) { return x[n + i]; };
   const double V = speed(), a = p_.semi_wheelbase, b = p_.bogie_centre_semi_distance;
-  const int nt = wheel_rail_.track_states();
   Loads L{};
   double Q[num_coordinates] = {};  // generalised forces
 
@@ -346,13 +350,10 @@ BogieVehicle::Loads BogieVehicle::loads(ConstVecRef x, ConstVecRef u) const {
     Q[bpsi[i]] -= xw[j] * F + M;
     Q[bth[i]] -= k_.h_bp * F;
 
-    WheelsetKinematics kin{q(wy[j]), q(wpsi[j]), qd(wy[j]), qd(wpsi[j]), u[j]};
-    wheel_rail_.read_track_states(x, track_base_ + j * nt, kin);
-    const WheelsetLoads w = wheel_rail_.loads(kin, V);
+    const WheelsetLoads w = wheelsets_.loads(x, u, j, V, L.track_dot[j]);
     L.ws[j] = w;
     Q[wy[j]] += F + w.lateral_force;
     Q[wpsi[j]] += M + w.yaw_moment;
-    wheel_rail_.track_derivatives(kin, w, L.track_dot[j]);
   }
 
   for (int k = 0; k < n; ++k) L.qdd[k] = Q[k] / mass_[k];
@@ -362,13 +363,12 @@ BogieVehicle::Loads BogieVehicle::loads(ConstVecRef x, ConstVecRef u) const {
 void BogieVehicle::do_derivatives(double, ConstVecRef x, ConstVecRef u, VecRef xdot,
                                   Workspace&) const {
   const Loads L = loads(x, u);
-  const int n = num_coordinates, nt = wheel_rail_.track_states();
+  const int n = num_coordinates;
   for (int i = 0; i < n; ++i) {
     xdot[i] = x[n + i];
     xdot[n + i] = L.qdd[i];
   }
-  for (int j = 0; j < 4; ++j)
-    for (int k = 0; k < nt; ++k) xdot[track_base_ + j * nt + k] = L.track_dot[j][k];
+  wheelsets_.write_track_derivatives(L.track_dot, xdot);
 }
 
 void BogieVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Workspace&) const {
@@ -376,16 +376,8 @@ void BogieVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Wo
   const int wy[4] = {yw1, yw2, yw3, yw4};
   const int by[2] = {yb1, yb2}, bpsi[2] = {psib1, psib2};
   int j = 0;
-  for (int k = 0; k < 4; ++k) {
-    const WheelsetLoads& w = L.ws[k];
-    y[j++] = w.creep_force_y;
-    y[j++] = w.creep_moment_z;
-    y[j++] = L.primary_deflection[k];
-    y[j++] = L.qdd[wy[k]];
-    if (nl_.any()) {
-      j = wheel_rail_.write_outputs(w, y, j);
-    }
-  }
+  for (int k = 0; k < 4; ++k)
+    j = wheelsets_.write_outputs(L.ws[k], L.primary_deflection[k], L.qdd[wy[k]], nl_.any(), y, j);
   for (int i = 0; i < 2; ++i) {
     y[j++] = L.secondary_deflection[i];
     y[j++] = x[bpsi[i]] - x[psic];
@@ -402,13 +394,8 @@ void BogieVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Wo
 
 void BogieVehicle::do_event_functions(double, ConstVecRef x, ConstVecRef u, VecRef g,
                                       Workspace&) const {
-  const int nt = wheel_rail_.track_states();
-  const int wy[4] = {yw1, yw2, yw3, yw4};
   int j = 0;
-  for (int k = 0; k < 4; ++k) {
-    const double track = nt >= 1 ? x[track_base_ + k * nt] : 0.0;
-    j = wheel_rail_.write_events(x[wy[k]] - u[k] - track, g, j);
-  }
+  for (int k = 0; k < 4; ++k) j = wheelsets_.write_events(x, u, k, g, j);
   for (int i = 0; i < 2; ++i) {
     const double d = secondary_deflection(x, i, 0);
     for (double kink : stop_kinks_) {

@@ -73,6 +73,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 #include "models/elements/contact.hpp"
 #include "models/rail/wheel_rail.hpp"
@@ -166,6 +167,10 @@ struct BogieVehicleParameters {
   Totals totals() const;
 };
 
+// The schema of the numeric parameters, in the order of the struct (every key optional: the
+// defaults are Manchester vehicle 1), for the config reader, `vdsim models` and validate().
+const std::vector<Field<BogieVehicleParameters>>& bogie_vehicle_fields();
+
 // The lateral bump stop between the car body and each bogie, on the secondary lateral
 // deflection Δs_i: a dead band (gap, stiffness) or a symmetric force–displacement table (|d| →
 // |F|, restoring; elements::TabulatedStop).
@@ -186,12 +191,13 @@ struct BogieNonlinearities {
 
 class BogieVehicle final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive, "creepages divide by it"};
   // Throws InputError for invalid parameters, Error for a zero speed or an unusable stop.
   BogieVehicle(const BogieVehicleParameters& p, double speed,
                const BogieNonlinearities& nonlinear = {});
   const BogieVehicleParameters& parameters() const { return p_; }
   const BogieNonlinearities& nonlinearities() const { return nl_; }
-  const WheelRail& wheel_rail() const { return wheel_rail_; }
+  const WheelRail& wheel_rail() const { return wheelsets_.wheel_rail(); }
 
   // Indices of the coordinates; velocities follow at + num_coordinates.
   // clang-format off
@@ -221,11 +227,10 @@ class BogieVehicle final : public Model {
   BogieVehicleParameters p_;
   BogieNonlinearities nl_;
   BogieVehicleParameters::Totals k_;
-  WheelRail wheel_rail_;
+  WheelsetAssembly wheelsets_;
   std::optional<elements::DeadBandSpring> stop_dead_band_;
   std::shared_ptr<const elements::TabulatedStop> stop_table_;
-  std::vector<double> stop_kinks_;  // |d| where the stop law has a kink, m
-  int track_base_ = 2 * num_coordinates;
+  std::vector<double> stop_kinks_;     // |d| where the stop law has a kink, m
   double mass_[num_coordinates] = {};  // m_c, I_cz, I_cx, m_b, ... (diagonal mass matrix)
 };
 

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/parameter_checks.hpp"
+#include "models/rail/hunting_estimates.hpp"
 
 namespace vdsim::rail {
 
@@ -11,29 +12,57 @@ namespace {
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // see wheelset.cpp
 }
 
+const std::vector<Field<TwoAxleVehicleParameters>>& two_axle_vehicle_fields() {
+  using P = TwoAxleVehicleParameters;
+  static const std::vector<Field<P>> f = {
+      {"conicity", "1", VDSIM_MEMBER(P, conicity), Check::positive, true,
+       "ALPHA, effective conicity α"},
+      {"spring_half_spacing", "m", VDSIM_MEMBER(P, spring_half_spacing), Check::positive, true,
+       "B, lateral half-spacing of the suspension springs"},
+      {"wheelset_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, wheelset_yaw_inertia), Check::positive,
+       true, "C, wheelset yaw inertia"},
+      {"body_cg_height", "m", VDSIM_MEMBER(P, body_cg_height), Check::finite, true,
+       "E, height of the body CG above the axle centreline"},
+      {"lateral_creep_coefficient", "N", VDSIM_MEMBER(P, lateral_creep_coefficient),
+       Check::positive, true, "FL, lateral creep coefficient fL per wheel"},
+      {"longitudinal_creep_coefficient", "N", VDSIM_MEMBER(P, longitudinal_creep_coefficient),
+       Check::positive, true, "FT, longitudinal creep coefficient fT per wheel"},
+      {"semi_wheelbase_factor", "1", VDSIM_MEMBER(P, semi_wheelbase_factor), Check::positive, true,
+       "H, h: the semi-wheelbase is h·l"},
+      {"body_roll_inertia", "kg*m^2", VDSIM_MEMBER(P, body_roll_inertia), Check::positive, true,
+       "I, body roll inertia"},
+      {"body_yaw_inertia", "kg*m^2", VDSIM_MEMBER(P, body_yaw_inertia), Check::positive, true,
+       "J, body yaw inertia"},
+      {"gravitational_yaw_stiffness", "N*m/rad", VDSIM_MEMBER(P, gravitational_yaw_stiffness),
+       Check::non_negative, true, "KA, gravitational yaw stiffness ka (destabilising)"},
+      {"gravitational_stiffness", "N/m", VDSIM_MEMBER(P, gravitational_stiffness),
+       Check::non_negative, true, "KG, lateral gravitational stiffness kg"},
+      {"contact_half_distance", "m", VDSIM_MEMBER(P, contact_half_distance), Check::positive, true,
+       "L, half distance between the contact points l"},
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::positive, true, "M, body mass"},
+      {"wheelset_mass", "kg", VDSIM_MEMBER(P, wheelset_mass), Check::positive, true,
+       "MS, wheelset mass m"},
+      {"rolling_radius", "m", VDSIM_MEMBER(P, rolling_radius), Check::positive, true,
+       "RO, rolling radius r0"},
+      {"longitudinal_damping", "N*s/m", VDSIM_MEMBER(P, longitudinal_damping), Check::non_negative,
+       false, "C1, longitudinal damping per spring"},
+      {"lateral_damping", "N*s/m", VDSIM_MEMBER(P, lateral_damping), Check::non_negative, false,
+       "C2, lateral damping per spring"},
+      {"vertical_damping", "N*s/m", VDSIM_MEMBER(P, vertical_damping), Check::non_negative, false,
+       "C3, vertical damping per spring"},
+      {"longitudinal_stiffness", "N/m", VDSIM_MEMBER(P, longitudinal_stiffness),
+       Check::non_negative, true, "K1, longitudinal stiffness per spring"},
+      {"lateral_stiffness", "N/m", VDSIM_MEMBER(P, lateral_stiffness), Check::non_negative, true,
+       "K2, lateral stiffness per spring"},
+      {"vertical_stiffness", "N/m", VDSIM_MEMBER(P, vertical_stiffness), Check::non_negative, true,
+       "K3, vertical stiffness per spring"},
+  };
+  return f;
+}
+
 std::vector<ParameterIssue> TwoAxleVehicleParameters::validate() const {
   std::vector<ParameterIssue> out;
-  require_positive(out, "conicity", conicity, "dimensionless");
-  require_positive(out, "spring_half_spacing", spring_half_spacing, "m");
-  require_positive(out, "wheelset_yaw_inertia", wheelset_yaw_inertia, "kg*m^2");
-  if (!std::isfinite(body_cg_height)) out.push_back({"body_cg_height", "must be finite (m)"});
-  require_positive(out, "lateral_creep_coefficient", lateral_creep_coefficient, "N");
-  require_positive(out, "longitudinal_creep_coefficient", longitudinal_creep_coefficient, "N");
-  require_positive(out, "semi_wheelbase_factor", semi_wheelbase_factor, "dimensionless");
-  require_positive(out, "body_roll_inertia", body_roll_inertia, "kg*m^2");
-  require_positive(out, "body_yaw_inertia", body_yaw_inertia, "kg*m^2");
-  require_non_negative(out, "gravitational_yaw_stiffness", gravitational_yaw_stiffness, "N*m/rad");
-  require_non_negative(out, "gravitational_stiffness", gravitational_stiffness, "N/m");
-  require_positive(out, "contact_half_distance", contact_half_distance, "m");
-  require_positive(out, "body_mass", body_mass, "kg");
-  require_positive(out, "wheelset_mass", wheelset_mass, "kg");
-  require_positive(out, "rolling_radius", rolling_radius, "m");
-  require_non_negative(out, "longitudinal_damping", longitudinal_damping, "N*s/m");
-  require_non_negative(out, "lateral_damping", lateral_damping, "N*s/m");
-  require_non_negative(out, "vertical_damping", vertical_damping, "N*s/m");
-  require_non_negative(out, "longitudinal_stiffness", longitudinal_stiffness, "N/m");
-  require_non_negative(out, "lateral_stiffness", lateral_stiffness, "N/m");
-  require_non_negative(out, "vertical_stiffness", vertical_stiffness, "N/m");
+  check_fields(two_axle_vehicle_fields(), *this, out);
   return out;
 }
 
@@ -57,41 +86,28 @@ namespace {
 
 constexpr double kGravity = 9.80665;  // m/s², standard gravity
 
-WheelRailParameters wheel_rail_parameters(const TwoAxleVehicleParameters& p,
-                                          const TwoAxleNonlinearities& nonlinear) {
-  const WheelRailOptions& nl = nonlinear.wheel_rail;
-  WheelRailParameters w;
-  w.contact_half_distance = p.contact_half_distance;
-  w.rolling_radius = p.rolling_radius;
-  // Static axle load: half the body and one wheelset (the seed model has no vertical dynamics).
-  w.axle_load = nl.axle_load > 0 ? nl.axle_load : (0.5 * p.body_mass + p.wheelset_mass) * kGravity;
-  w.friction_coefficient = nl.friction_coefficient;
-  w.creep.f11 = p.longitudinal_creep_coefficient;
-  w.creep.f22 = p.lateral_creep_coefficient;
-  w.gravitational_yaw_stiffness = p.gravitational_yaw_stiffness;
-  w.creep_law = nl.creep_law ? nl.creep_law : std::make_shared<elements::LinearCreep>();
-  w.geometry = nl.geometry ? nl.geometry
-                           : std::make_shared<elements::ConicalGeometry>(
-                                 p.conicity, p.contact_half_distance, p.gravitational_stiffness);
-  w.flange = nl.flange;
-  w.track = nl.track;
-  w.derailment_displacement = nl.derailment_displacement;
-  return w;
+// The two wheelsets' wheel/rail block: the cards' linear data; the static axle load is half the
+// body and one wheelset (the seed model has no vertical dynamics).
+WheelsetAssembly wheelsets(const TwoAxleVehicleParameters& p, const TwoAxleNonlinearities& nl) {
+  const LinearWheelRail lin =
+      linear_wheel_rail(p, (0.5 * p.body_mass + p.wheelset_mass) * kGravity);
+  const double hl = p.semi_wheelbase_factor * p.contact_half_distance;
+  return WheelsetAssembly(wheel_rail_parameters(lin, nl.wheel_rail),
+                          TwoAxleVehicle::num_coordinates, {TwoAxleVehicle::y1, TwoAxleVehicle::y2},
+                          {TwoAxleVehicle::psi1, TwoAxleVehicle::psi2}, {0.0, 2.0 * hl});
 }
 
 }  // namespace
 
 TwoAxleVehicle::TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
                                const TwoAxleNonlinearities& nonlinear)
-    : Model(nonlinear.any() ? "two_axle_vehicle (nonlinear)" : "two_axle_vehicle", speed),
+    : Model(nonlinear.any() ? "two_axle_vehicle (nonlinear)" : "two_axle_vehicle", speed,
+            speed_need),
       p_(p),
       nl_(nonlinear),
       k_(p.totals()),
-      wheel_rail_(wheel_rail_parameters(p, nonlinear)) {
+      wheelsets_(wheelsets(p, nonlinear)) {
   throw_if_invalid("two_axle_vehicle", p_.validate());
-  if (!(std::abs(speed) > 0.0) || !std::isfinite(speed))
-    throw Error("two_axle_vehicle: speed must be non-zero (creepages divide by it), got " +
-                std::to_string(speed));
   if (nl_.lateral_stop && !nl_.lateral_stop->table &&
       !(nl_.lateral_stop->gap > 0 && nl_.lateral_stop->stiffness > 0))
     throw Error("two_axle_vehicle: a lateral stop needs gap > 0 and stiffness > 0, or a table");
@@ -102,33 +118,25 @@ TwoAxleVehicle::TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
     states().add(names[i], is_angle[i] ? "rad" : "m", is_angle[i] ? kAngle : kLength);
   for (int i = 0; i < num_coordinates; ++i)
     states().add(std::string(names[i]) + "_dot", is_angle[i] ? "rad/s" : "m/s", kRate);
-  track_base_ = 2 * num_coordinates;
-  for (const char* ws : {"ws1", "ws2"}) wheel_rail_.add_track_states(states(), ws);
-  inputs().add({"ws1.alignment", "m", "alignment", 0, 0.0});
-  inputs().add({"ws2.alignment", "m", "alignment", 0, 2.0 * k_.hl});
+  wheelsets_.add_track_states(states());
   // Rates: see the note in wheelset.cpp; zero columns of B for this linear model.
-  inputs().add({"ws1.alignment_rate", "m/s", "alignment", 1, 0.0});
-  inputs().add({"ws2.alignment_rate", "m/s", "alignment", 1, 2.0 * k_.hl});
-  for (const char* ws : {"ws1", "ws2"}) {
-    const std::string w(ws);
-    output_channels().add(w + ".creep_force_y", "N", 1e2, "net lateral creep force −2fL(ẏ/V − ψ)");
-    output_channels().add(w + ".creep_moment_z", "N*m", 1e2, "net creep yaw moment");
-    output_channels().add(w + ".suspension_deflection_y", "m", kLength,
-                          "lateral deflection of the suspension y − y_a ∓ hl ψ_a − e θ");
-    output_channels().add(w + ".accel_y", "m/s^2", 1e-2, "wheelset lateral acceleration");
-    if (nl_.any()) {
-      WheelRail::add_outputs(output_channels(), w);
-      output_channels().add(w + ".stop_force", "N", 1e2, "lateral bump-stop force on the wheelset");
-    }
+  wheelsets_.add_inputs(inputs());
+  for (int k = 0; k < 2; ++k) {
+    wheelsets_.add_outputs(output_channels(), k, "net lateral creep force −2fL(ẏ/V − ψ)",
+                           "lateral deflection of the suspension y − y_a ∓ hl ψ_a − e θ",
+                           nl_.any());
+    if (nl_.any())
+      output_channels().add(WheelsetAssembly::name(k) + ".stop_force", "N", 1e2,
+                            "lateral bump-stop force on the wheelset");
   }
   output_channels().add("body.accel_y", "m/s^2", 1e-2, "body lateral acceleration at the CG");
   output_channels().add("body.accel_psi", "rad/s^2", 1e-2, "body yaw acceleration");
   output_channels().add("body.accel_theta", "rad/s^2", 1e-2, "body roll acceleration");
 
   // Switching surfaces: the kinks of the flange and stop dead bands, and leaving the rail.
-  for (const char* ws : {"ws1", "ws2"}) {
-    const std::string w(ws);
-    wheel_rail_.add_events(events(), w);
+  for (int k = 0; k < 2; ++k) {
+    const std::string w = WheelsetAssembly::name(k);
+    wheelsets_.add_events(events(), k);
     if (nl_.lateral_stop) {
       events().add(w + ".stop_left", "m", kLength, "suspension deflection − stop gap");
       events().add(w + ".stop_right", "m", kLength, "suspension deflection + stop gap");
@@ -155,7 +163,6 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
   auto q = [&](int i) { return x[i]; };
   auto qd = [&](int i) { return x[n + i]; };
   const double V = speed(), e = p_.body_cg_height, hl = k_.hl;
-  const int nt = wheel_rail_.track_states();
   Loads L{};
 
   // Lateral suspension deflections at the front (+hl) and rear (−hl) wheelsets and their rates.
@@ -174,9 +181,7 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
 
   const int wy[2] = {y1, y2}, wpsi[2] = {psi1, psi2};
   for (int k = 0; k < 2; ++k) {
-    WheelsetKinematics kin{q(wy[k]), q(wpsi[k]), qd(wy[k]), qd(wpsi[k]), u[k]};
-    wheel_rail_.read_track_states(x, track_base_ + k * nt, kin);
-    const WheelsetLoads w = wheel_rail_.loads(kin, V);
+    const WheelsetLoads w = wheelsets_.loads(x, u, k, V, L.track_dot[k]);
     L.ws[k] = w;
     // Eqs. (5)/(10): suspension and wheel/rail forces.
     L.qdd[wy[k]] = (Fs[k] + w.lateral_force) / p_.wheelset_mass;
@@ -184,7 +189,6 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
     const double Myaw =
         -k_.c_psi * (qd(wpsi[k]) - qd(psia)) - k_.k_psi * (q(wpsi[k]) - q(psia)) + w.yaw_moment;
     L.qdd[wpsi[k]] = Myaw / p_.wheelset_yaw_inertia;
-    wheel_rail_.track_derivatives(kin, w, L.track_dot[k]);
   }
 
   // Body, eqs. (7)–(9): the reactions of the lateral suspension act at ±hl and at height e.
@@ -204,13 +208,12 @@ TwoAxleVehicle::Loads TwoAxleVehicle::loads(ConstVecRef x, ConstVecRef u) const 
 void TwoAxleVehicle::do_derivatives(double, ConstVecRef x, ConstVecRef u, VecRef xdot,
                                     Workspace&) const {
   const Loads L = loads(x, u);
-  const int n = num_coordinates, nt = wheel_rail_.track_states();
+  const int n = num_coordinates;
   for (int i = 0; i < n; ++i) {
     xdot[i] = x[n + i];
     xdot[n + i] = L.qdd[i];
   }
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < nt; ++j) xdot[track_base_ + k * nt + j] = L.track_dot[k][j];
+  wheelsets_.write_track_derivatives(L.track_dot, xdot);
 }
 
 void TwoAxleVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, Workspace&) const {
@@ -218,15 +221,8 @@ void TwoAxleVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, 
   const int wy[2] = {y1, y2};
   int j = 0;
   for (int k = 0; k < 2; ++k) {
-    const WheelsetLoads& w = L.ws[k];
-    y[j++] = w.creep_force_y;
-    y[j++] = w.creep_moment_z;
-    y[j++] = L.deflection[k];
-    y[j++] = L.qdd[wy[k]];
-    if (nl_.any()) {
-      j = wheel_rail_.write_outputs(w, y, j);
-      y[j++] = L.stop[k];
-    }
+    j = wheelsets_.write_outputs(L.ws[k], L.deflection[k], L.qdd[wy[k]], nl_.any(), y, j);
+    if (nl_.any()) y[j++] = L.stop[k];
   }
   y[j++] = L.qdd[ya];
   y[j++] = L.qdd[psia];
@@ -236,14 +232,11 @@ void TwoAxleVehicle::do_outputs(double, ConstVecRef x, ConstVecRef u, VecRef y, 
 void TwoAxleVehicle::do_event_functions(double, ConstVecRef x, ConstVecRef u, VecRef g,
                                         Workspace&) const {
   const double e = p_.body_cg_height, hl = k_.hl;
-  const int nt = wheel_rail_.track_states();
   const double d[2] = {x[y1] - x[ya] - hl * x[psia] - e * x[theta],
                        x[y2] - x[ya] + hl * x[psia] - e * x[theta]};
-  const int wy[2] = {y1, y2};
   int j = 0;
   for (int k = 0; k < 2; ++k) {
-    const double track = nt >= 1 ? x[track_base_ + k * nt] : 0.0;
-    j = wheel_rail_.write_events(x[wy[k]] - u[k] - track, g, j);
+    j = wheelsets_.write_events(x, u, k, g, j);
     if (nl_.lateral_stop) {
       const double gap =
           nl_.lateral_stop->table ? nl_.lateral_stop->table->gap() : nl_.lateral_stop->gap;
@@ -251,6 +244,19 @@ void TwoAxleVehicle::do_event_functions(double, ConstVecRef x, ConstVecRef u, Ve
       g[j++] = d[k] + gap;
     }
   }
+}
+
+CriticalSpeedEstimates TwoAxleVehicle::do_critical_speed_estimates() const {
+  const WheelsetHuntingEstimate e = wheelset_hunting_estimate(p_);
+  CriticalSpeedEstimates out;
+  out.title =
+      "Wheelset (kinematic) hunting with the body held fixed, ω_y² = (Ky/2 + kg)/m "
+      "(Weinstock §2.6)";
+  out.estimates = {{"eq_2_96_printed", "eq. 2-96 as printed            ", e.eq_2_96_printed},
+                   {"eq_2_96_corrected", "eq. 2-96 corrected (ω_L² + ω_T²)", e.eq_2_96_corrected},
+                   {"eq_2_97", "eq. 2-97 (A term neglected)     ", e.eq_2_97},
+                   {"routh_hurwitz_2_94", "exact Routh–Hurwitz of 2-94     ", e.routh_hurwitz}};
+  return out;
 }
 
 }  // namespace vdsim::rail

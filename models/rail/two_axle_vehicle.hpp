@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/field.hpp"
 #include "core/model.hpp"
 #include "models/rail/wheel_rail.hpp"
 
@@ -79,13 +80,18 @@ struct TwoAxleVehicleParameters {
   Totals totals() const;
 };
 
+// The schema of the parameters (POLY552 card names in the meanings), for the config reader,
+// `vdsim models` and validate().
+const std::vector<Field<TwoAxleVehicleParameters>>& two_axle_vehicle_fields();
+
 class TwoAxleVehicle final : public Model {
  public:
+  static constexpr SpeedNeed speed_need{SpeedRule::positive, "creepages divide by it"};
   TwoAxleVehicle(const TwoAxleVehicleParameters& p, double speed,
                  const TwoAxleNonlinearities& nonlinear = {});
   const TwoAxleVehicleParameters& parameters() const { return p_; }
   const TwoAxleNonlinearities& nonlinearities() const { return nl_; }
-  const WheelRail& wheel_rail() const { return wheel_rail_; }
+  const WheelRail& wheel_rail() const { return wheelsets_.wheel_rail(); }
 
   // Indices of the coordinates q = [y1, ψ1, ya, ψa, θ, y2, ψ2]; velocities follow at +7.
   enum Coordinate { y1 = 0, psi1, ya, psia, theta, y2, psi2, num_coordinates };
@@ -94,6 +100,8 @@ class TwoAxleVehicle final : public Model {
   void do_derivatives(double t, ConstVecRef x, ConstVecRef u, VecRef xdot,
                       Workspace& ws) const override;
   void do_outputs(double t, ConstVecRef x, ConstVecRef u, VecRef y, Workspace& ws) const override;
+  // The wheelset (kinematic) hunting estimates of hunting_estimates.hpp.
+  CriticalSpeedEstimates do_critical_speed_estimates() const override;
 
  private:
   void do_event_functions(double t, ConstVecRef x, ConstVecRef u, VecRef g,
@@ -106,8 +114,7 @@ class TwoAxleVehicle final : public Model {
   TwoAxleVehicleParameters p_;
   TwoAxleNonlinearities nl_;
   TwoAxleVehicleParameters::Totals k_;
-  WheelRail wheel_rail_;
-  int track_base_ = 14;  // index of the first track state
+  WheelsetAssembly wheelsets_;
 };
 
 }  // namespace vdsim::rail

@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/format.hpp"
 #include "core/parameter_checks.hpp"
 
 namespace vdsim::road {
@@ -14,13 +15,6 @@ using P = FullCarParameters;
 constexpr int n = FullCar::n_q;
 constexpr int nr = FullCar::num_axles;
 constexpr double kLength = 1e-3, kAngle = 1e-3, kRate = 1e-2;  // 1 mm, 1 mrad, 1 cm/s scales
-
-std::string number(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
 
 // A spring k (and damper c) whose extension is g·q − r_j (j < 0: no input): adds k g gᵀ to K,
 // c g gᵀ to C and k g, c g to column j of Kr, Cr (the generalised force of the element is
@@ -52,8 +46,8 @@ std::vector<ParameterIssue> FullCarParameters::validate() const {
   // l >= L would put a truck's axles at or beyond the other truck's centre.
   if (wheel_base > 0 && truck_centre_distance > 0 && !(wheel_base < truck_centre_distance))
     out.push_back({"wheel_base", "must be smaller than truck_centre_distance (" +
-                                     number(truck_centre_distance) + " m), got " +
-                                     number(wheel_base) + " m"});
+                                     format_number(truck_centre_distance) + " m), got " +
+                                     format_number(wheel_base) + " m"});
   std::set<std::string> names;
   for (std::size_t i = 0; i < floor_points.size(); ++i) {
     const std::string key = "floor_points[" + std::to_string(i) + "]";
@@ -68,7 +62,7 @@ std::vector<ParameterIssue> FullCarParameters::validate() const {
         out.push_back({key + ".name", "'" + fp.name + "' is taken by the model's own outputs"});
     if (!std::isfinite(fp.ahead_of_centre))
       out.push_back({key + ".ahead_of_centre",
-                     "must be a finite distance (m), got " + number(fp.ahead_of_centre)});
+                     "must be a finite distance (m), got " + format_number(fp.ahead_of_centre)});
   }
   return out;
 }
@@ -98,25 +92,27 @@ FullCarParameters full_car_from_groups(const FullCarGroups& g, FullCarParameters
   return p;
 }
 
-const std::vector<FullCarField>& full_car_fields() {
-  static const std::vector<FullCarField> f = {
-      {"body_mass", "kg", &P::body_mass, true, "m2, car body mass"},
-      {"body_pitch_inertia", "kg*m^2", &P::body_pitch_inertia, true,
+const std::vector<Field<FullCarParameters>>& full_car_fields() {
+  static const std::vector<Field<P>> f = {
+      {"body_mass", "kg", VDSIM_MEMBER(P, body_mass), Check::none, true, "m2, car body mass"},
+      {"body_pitch_inertia", "kg*m^2", VDSIM_MEMBER(P, body_pitch_inertia), Check::none, true,
        "I2, body pitch moment of inertia about its centre"},
-      {"truck_mass", "kg", &P::truck_mass, true, "m1, mass of one truck (bogie)"},
-      {"truck_pitch_inertia", "kg*m^2", &P::truck_pitch_inertia, true,
+      {"truck_mass", "kg", VDSIM_MEMBER(P, truck_mass), Check::none, true,
+       "m1, mass of one truck (bogie)"},
+      {"truck_pitch_inertia", "kg*m^2", VDSIM_MEMBER(P, truck_pitch_inertia), Check::none, true,
        "I1, pitch moment of inertia of one truck"},
-      {"primary_stiffness", "N/m", &P::primary_stiffness, true,
+      {"primary_stiffness", "N/m", VDSIM_MEMBER(P, primary_stiffness), Check::none, true,
        "k1, primary stiffness per truck (k1/2 at each axle)"},
-      {"primary_damping", "N*s/m", &P::primary_damping, false,
+      {"primary_damping", "N*s/m", VDSIM_MEMBER(P, primary_damping), Check::none, false,
        "c1, primary damping per truck (c1/2 at each axle; none in App. C)"},
-      {"secondary_stiffness", "N/m", &P::secondary_stiffness, true,
+      {"secondary_stiffness", "N/m", VDSIM_MEMBER(P, secondary_stiffness), Check::none, true,
        "k2, secondary stiffness per truck"},
-      {"secondary_damping", "N*s/m", &P::secondary_damping, false,
+      {"secondary_damping", "N*s/m", VDSIM_MEMBER(P, secondary_damping), Check::none, false,
        "c2, secondary damping per truck"},
-      {"truck_centre_distance", "m", &P::truck_centre_distance, true,
+      {"truck_centre_distance", "m", VDSIM_MEMBER(P, truck_centre_distance), Check::none, true,
        "L = 2a, distance between the truck centres"},
-      {"wheel_base", "m", &P::wheel_base, true, "l, axle spacing within a truck"},
+      {"wheel_base", "m", VDSIM_MEMBER(P, wheel_base), Check::none, true,
+       "l, axle spacing within a truck"},
   };
   return f;
 }
@@ -127,7 +123,8 @@ double FullCar::axle_offset(int j) const {
   return offsets[j];
 }
 
-FullCar::FullCar(const FullCarParameters& p, double speed) : Model("full_car", speed), p_(p) {
+FullCar::FullCar(const FullCarParameters& p, double speed)
+    : Model("full_car", speed, speed_need), p_(p) {
   throw_if_invalid("full_car", p_.validate());
   const double a = 0.5 * p_.truck_centre_distance, hl = 0.5 * p_.wheel_base;
 
@@ -217,9 +214,10 @@ FullCar::FullCar(const FullCarParameters& p, double speed) : Model("full_car", s
   }
   for (const FloorPoint& fp : p_.floor_points) {
     auto [ox, ou] = accel_at(fp.ahead_of_centre);
-    add_out(fp.name + ".accel_z", "m/s^2", 1e-2,
-            "floor acceleration " + number(fp.ahead_of_centre) + " m ahead of the body centre", ox,
-            ou);
+    add_out(
+        fp.name + ".accel_z", "m/s^2", 1e-2,
+        "floor acceleration " + format_number(fp.ahead_of_centre) + " m ahead of the body centre",
+        ox, ou);
   }
   for (int t = 0; t < 2; ++t)
     add_out("truck" + std::to_string(t + 1) + ".accel_z", "m/s^2", 1e-2,

@@ -104,16 +104,10 @@ int run_critical_speed(const Common& c, const std::string& speeds, bool linear) 
   cross.notes.push_back("config " + c.config + ", model " + rc.model->type_name());
   add_display_speed(cross, r);
   tables.push_back(cross);
-  if (study.wheelset_estimates) {
-    const std::vector<double>& e = *study.wheelset_estimates;
-    fmt::print(
-        "\nWheelset (kinematic) hunting with the body held fixed, ω_y² = (Ky/2 + kg)/m "
-        "(Weinstock §2.6):\n"
-        "  eq. 2-96 as printed             {}\n"
-        "  eq. 2-96 corrected (ω_L² + ω_T²) {}\n"
-        "  eq. 2-97 (A term neglected)      {}\n"
-        "  exact Routh–Hurwitz of 2-94      {}\n",
-        speed_text(e[0], r), speed_text(e[1], r), speed_text(e[2], r), speed_text(e[3], r));
+  const CriticalSpeedEstimates& est = study.estimates;
+  if (!est.estimates.empty()) {
+    fmt::print("\n{}:\n", est.title);
+    for (const auto& e : est.estimates) fmt::print("  {} {}\n", e.label, speed_text(e.speed, r));
   }
   tables.push_back(study.summary);
   write_outputs(tables, {"crossings", "critical_speed"}, c.csv, c.h5, c.force);

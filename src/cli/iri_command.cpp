@@ -25,6 +25,7 @@
 #include "cli/commands.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "core/units.hpp"
 #include "io/iri_file.hpp"
 
@@ -50,10 +51,6 @@ double length_option(const std::string& text, const std::string& option) {
   }
 }
 
-std::string num(double v) {
-  return fmt::format("{:.6g}", v);
-}
-
 int run_iri(const IriCommandOptions& o) {
   io::IriFileOptions f;
   f.file = o.file;
@@ -76,19 +73,21 @@ int run_iri(const IriCommandOptions& o) {
   const std::size_t n_file = fr.file_samples;
   const IriResult& r0 = results.front();
   const double first = fr.first, last = fr.last;
-  fmt::print("{}: {} samples, {} … {} m, spacing {} m{}\n", o.file, n_file, num(first), num(last),
-             num((last - first) / static_cast<double>(n_file - 1)),
-             grid.empty() ? ""
-                          : fmt::format("; resampled (natural cubic spline) to {} samples at "
-                                        "{} m from the origin {} m",
-                                        grid.size(), num(f.dx), num(r0.origin)));
+  fmt::print(
+      "{}: {} samples, {} … {} m, spacing {} m{}\n", o.file, n_file, format_number(first, 6),
+      format_number(last, 6), format_number((last - first) / static_cast<double>(n_file - 1), 6),
+      grid.empty() ? ""
+                   : fmt::format("; resampled (natural cubic spline) to {} samples at "
+                                 "{} m from the origin {} m",
+                                 grid.size(), format_number(f.dx, 6), format_number(r0.origin, 6)));
   const double init_base = o.astm_init ? 11.0 : fr.init_point - r0.origin;
   fmt::print(
       "IRI (ASTM E1926 Golden Car at 80 km/h): dx = {} m, slope base k = {} ({} m), "
       "11 m initialisation to sample {} divided by {} m ({}), segments of {} m from {} m\n\n",
-      num(r0.dx), r0.slope_base, num(r0.slope_base * r0.dx), r0.init_intervals + 1, num(init_base),
+      format_number(r0.dx, 6), r0.slope_base, format_number(r0.slope_base * r0.dx, 6),
+      r0.init_intervals + 1, format_number(init_base, 6),
       o.astm_init ? "ASTM E1926 literally" : "the position of the 11 m point, EN 13036-5 values",
-      num(f.segment), num(r0.origin));
+      format_number(f.segment, 6), format_number(r0.origin, 6));
 
   const ResultTable& table = fr.table;
   fmt::print("{:>10} {:>10}", "start [m]", "end [m]");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/format.hpp"
 #include "core/units.hpp"
 #include "excitation/profile.hpp"
 #include "io/profile_files.hpp"
@@ -50,10 +51,6 @@ ProfileTable read_table(const IriFileOptions& o) {
   return t;
 }
 
-std::string num(double v) {
-  return fmt::format("{:.6g}", v);
-}
-
 }  // namespace
 
 IriFileResult iri_of_file(const IriFileOptions& o) {
@@ -95,10 +92,10 @@ IriFileResult iri_of_file(const IriFileOptions& o) {
     if (!o.origin)
       opt.origin = std::round((x.front() - file_dx) * 1e9) / 1e9 + 0.0;  // + 0.0: no "-0"
     if (opt.origin > x.front() + 1e-9 * file_dx)
-      throw InputError(
-          {{"command line", 0, 0, "--origin",
-            "the origin " + num(opt.origin) + " m must not lie after the first sample at " +
-                num(x.front()) + " m"}});
+      throw InputError({{"command line", 0, 0, "--origin",
+                         "the origin " + format_number(opt.origin, 6) +
+                             " m must not lie after the first sample at " +
+                             format_number(x.front(), 6) + " m"}});
     const double eps = 1e-9 * new_dx;
     for (double j = std::ceil((x.front() - opt.origin) / new_dx - 1e-9);; j += 1.0) {
       const double s = opt.origin + j * new_dx;
@@ -154,11 +151,11 @@ IriFileResult iri_of_file(const IriFileOptions& o) {
     table.notes.push_back(
         fmt::format("mean of all {} RS values of {}: {:.6f} m/km", r.rs.size(), name, r.mean_rs));
   }
-  table.notes.push_back(
-      fmt::format("dx {} m, slope base k {}, 11 m initialisation {}{}", num(r0.dx), r0.slope_base,
-                  o.astm_init ? "ASTM E1926 literal (divided by 11 m)"
-                              : "official (divided by the position of the 11 m point)",
-                  grid.empty() ? "" : ", resampled by natural cubic spline"));
+  table.notes.push_back(fmt::format(
+      "dx {} m, slope base k {}, 11 m initialisation {}{}", format_number(r0.dx, 6), r0.slope_base,
+      o.astm_init ? "ASTM E1926 literal (divided by 11 m)"
+                  : "official (divided by the position of the 11 m point)",
+      grid.empty() ? "" : ", resampled by natural cubic spline"));
   out.grid = std::move(grid);
   out.results = std::move(results);
   return out;

@@ -369,7 +369,8 @@ py::list models() {
     py::dict d;
     d["name"] = t.name;
     d["summary"] = t.summary;
-    d["needs_speed"] = t.needs_speed;
+    // True where the type needs a positive speed (SpeedRule::positive), as `vdsim models` says.
+    d["needs_speed"] = t.speed.rule == SpeedRule::positive;
     l.append(d);
   }
   return l;

@@ -3,4 +3,4 @@
 # Python module (modes, critical speed, FRF tables).
 add_library(vdsim_studies hunting.cpp hunting_study.cpp sweep.cpp linear_studies.cpp
                           periodic_orbit.cpp orbit_continuation.cpp)
-target_link_libraries(vdsim_studies PUBLIC vdsim_sim vdsim_analysis PRIVATE vdsim_rail fmt::fmt)
+target_link_libraries(vdsim_studies PUBLIC vdsim_sim vdsim_analysis PRIVATE fmt::fmt)

@@ -7,7 +7,6 @@
 
 #include "analysis/frequency_response.hpp"
 #include "core/errors.hpp"
-#include "models/rail/hunting_estimates.hpp"
 
 namespace vdsim {
 
@@ -37,15 +36,12 @@ CriticalSpeedStudy critical_speed_study(const Model& model, const ModelAtSpeed& 
   s.summary.columns = {"linear_critical_speed"};
   s.summary.units = {"m/s"};
   s.summary.rows = {{s.speed}};
-  if (const auto* v = dynamic_cast<const rail::TwoAxleVehicle*>(&model)) {
-    const auto e = rail::wheelset_hunting_estimate(v->parameters());
-    s.wheelset_estimates =
-        std::vector<double>{e.eq_2_96_printed, e.eq_2_96_corrected, e.eq_2_97, e.routh_hurwitz};
-    s.summary.columns.insert(s.summary.columns.end(), {"eq_2_96_printed", "eq_2_96_corrected",
-                                                       "eq_2_97", "routh_hurwitz_2_94"});
-    s.summary.units.insert(s.summary.units.end(), {"m/s", "m/s", "m/s", "m/s"});
-    s.summary.rows[0].insert(s.summary.rows[0].end(), s.wheelset_estimates->begin(),
-                             s.wheelset_estimates->end());
+  // The model's own closed-form estimates (the two-axle vehicle's Weinstock eq. 2-96 family).
+  s.estimates = model.critical_speed_estimates();
+  for (const auto& e : s.estimates.estimates) {
+    s.summary.columns.push_back(e.column);
+    s.summary.units.push_back("m/s");
+    s.summary.rows[0].push_back(e.speed);
   }
   return s;
 }

@@ -31,13 +31,13 @@ ModesStudy modes_study(const ModelAtSpeed& make, const std::vector<double>& spee
 
 // `vdsim critical-speed --linear`: the lowest speed in [speeds.front(), speeds.back()] where
 // max Re s crosses zero upwards (scanning the speeds' intervals, bisected to 1e-7 relative; NaN:
-// none), every damping crossing of the tracked modes, and for a two-axle vehicle the body-fixed
-// wheelset estimates of Weinstock eq. 2-96.
+// none), every damping crossing of the tracked modes, and the model's closed-form estimates
+// (Model::critical_speed_estimates: for a two-axle vehicle the body-fixed wheelset estimates of
+// Weinstock eq. 2-96).
 struct CriticalSpeedStudy {
   double speed = 0.0;  // m/s, NaN when none in the range
   std::vector<DampingCrossing> crossings;
-  // eq_2_96_printed, eq_2_96_corrected, eq_2_97, routh_hurwitz_2_94 (m/s), two-axle only.
-  std::optional<std::vector<double>> wheelset_estimates;
+  CriticalSpeedEstimates estimates;  // empty for models without a closed form
   ResultTable crossings_table;
   ResultTable summary;  // one row: linear_critical_speed [+ the estimates]
 };
