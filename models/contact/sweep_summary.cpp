@@ -36,8 +36,33 @@ double gravitational_stiffness(const std::vector<ShiftResult>& sw, std::size_t i
   return -central(sw, i, [](const ShiftResult& s) { return s.lateral_force; });
 }
 
+namespace {
+// Kv of the zone of `w` nearest to the wheel coordinate s (within 3 mm: a zone moves far less
+// between neighbouring rows; farther, the zone does not exist there).
+double spring_constant_near(const WheelContact& w, double s) {
+  double best = 3e-3, kv = 0.0;
+  for (const auto& z : w.zones)
+    if (std::abs(z.s_wheel - s) < best) best = std::abs(z.s_wheel - s), kv = z.spring_constant;
+  return kv;
+}
+}  // namespace
+
 double potential_force(const std::vector<ShiftResult>& sw, std::size_t i) {
-  return -central(sw, i, [](const ShiftResult& s) { return s.potential; });
+  double stiffness_term = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    auto wheel = [side](const ShiftResult& s) -> const WheelContact& {
+      return side == 0 ? s.left : s.right;
+    };
+    for (const auto& p : wheel(sw[i]).points) {
+      const double dv = p.penetration / std::cos(p.angle_track);
+      stiffness_term += 0.4 * dv * dv * std::sqrt(dv) * central(sw, i, [&](const ShiftResult& s) {
+                          return spring_constant_near(wheel(s), p.s_wheel);
+                        });
+    }
+  }
+  return -central(sw, i, [](const ShiftResult& s) { return s.potential; }) +
+         sw[i].roll_moment * central(sw, i, [](const ShiftResult& s) { return s.roll; }) +
+         stiffness_term;
 }
 
 std::vector<Jump> contact_jumps(const std::vector<ShiftResult>& sw, double jump) {

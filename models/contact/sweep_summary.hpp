@@ -18,7 +18,10 @@ std::vector<double> shifts(const std::vector<ShiftResult>& sweep);
 // normals, by the central difference of the neighbouring rows (one-sided at the ends).
 double gravitational_stiffness(const std::vector<ShiftResult>& sweep, std::size_t i);
 
-// The same from the potential energy: F = −dU*/dy by central differences of U* (N), row i.
+// The same force from the potential energy (wheel_rail_pair.hpp): F = −dΠ*/dy + M dφ/dy +
+// Σ_j (2/5) δv_j^{5/2} dKv_j/dy at row i (N), the derivatives by central differences of the
+// neighbouring rows (one-sided at the ends); Kv_j of a loaded point of row i in a neighbour row
+// is that of the neighbour's zone nearest along the wheel (within 3 mm, else 0: not yet born).
 double potential_force(const std::vector<ShiftResult>& sweep, std::size_t i);
 
 // Where a new contact zone appears on the LEFT wheel: a loaded point farther than `jump` (m)

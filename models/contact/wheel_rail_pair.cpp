@@ -232,24 +232,26 @@ void WheelRailPair::candidates(double y, double phi, std::vector<Candidate>& out
 
 namespace {
 
-// Depth d = −z0 at which one wheel's springs carry the vertical load P:
+// Depth d = −z0 at which the springs of the candidates of `left` and `right` carry the load P:
 // Σ Kv (d − G)_+^{3/2} = P (monotone, convex in d; Newton from above converges monotonically).
 template <class C>
-double solve_depth(const std::vector<C>& cands, double P) {
+double solve_depth(const std::vector<C>& left, const std::vector<C>& right, double P) {
   double gmin = kInf, kv = 0.0;
-  for (const auto& c : cands)
-    if (c.G < gmin) gmin = c.G, kv = c.Kv;
+  for (const auto* cs : {&left, &right})
+    for (const auto& c : *cs)
+      if (c.G < gmin) gmin = c.G, kv = c.Kv;
   double d = gmin + std::pow(P / kv, 2.0 / 3.0);
   for (int it = 0; it < 60; ++it) {
     double f = -P, fp = 0.0;
-    for (const auto& c : cands) {
-      const double p = d - c.G;
-      if (p > 0.0) {
-        const double sp = std::sqrt(p);
-        f += c.Kv * p * sp;
-        fp += 1.5 * c.Kv * sp;
+    for (const auto* cs : {&left, &right})
+      for (const auto& c : *cs) {
+        const double p = d - c.G;
+        if (p > 0.0) {
+          const double sp = std::sqrt(p);
+          f += c.Kv * p * sp;
+          fp += 1.5 * c.Kv * sp;
+        }
       }
-    }
     const double step = f / fp;
     d -= step;
     if (std::abs(step) < 1e-16 + 1e-13 * std::abs(d)) break;
@@ -257,18 +259,13 @@ double solve_depth(const std::vector<C>& cands, double P) {
   return d;
 }
 
-// Stiffness-weighted ∂g/∂φ of one wheel's points at depth d, i.e. −∂d/∂φ of the wheel (right
-// wheel: of the real roll, so the mirrored ∂G̃/∂φ̃ changes sign).
+// Σ P_j ∂G_j/∂φ̃ of one wheel's springs at depth d (the mirrored right wheel's roll is −φ).
 template <class C>
-double mean_slope(const std::vector<C>& cands, double d, bool mirrored) {
-  double P = 0.0, m = 0.0;
+double spring_roll_moment(const std::vector<C>& cands, double d) {
+  double m = 0.0;
   for (const auto& c : cands)
-    if (d > c.G) {
-      const double p = c.Kv * std::sqrt(d - c.G);
-      P += p;
-      m += p * c.dGdphi;
-    }
-  return (mirrored ? -1.0 : 1.0) * m / P;
+    if (d > c.G) m += c.Kv * std::pow(d - c.G, 1.5) * c.dGdphi;
+  return m;
 }
 
 // Root of f near `guess`: bracket by steps growing from 2e-6 rad, then Illinois to 1e-14 rad.
@@ -312,80 +309,102 @@ double find_root(F& f, double guess, double y) {
 ShiftResult WheelRailPair::solve(double y, double roll_guess) const {
   const double W = set_.axle_load;
   std::vector<Candidate> L, R;
-  double dL = 0.0, dR = 0.0;
-  // The kinematics: each wheel pressed into its rail by the static wheel load W/2 (the usual
-  // assumption of contact tables; the axle boxes carry the rest of the roll moment), both at
-  // the same centre height: d_L(φ) − d_R(φ) = 0 (d = −z0 for each wheel).
-  const double P0 = 0.5 * W;
-  auto mismatch = [&](double phi) {
-    candidates(y, phi, L);
-    candidates(-y, -phi, R);
+  auto check = [&](double phi) {
     if (L.empty() || R.empty())
       throw Error("wheel profile '" + wheel_.origin() + "' does not reach the rail '" +
                   rail_.origin() + "' at lateral shift " + num(y * 1e3) + " mm (roll " + num(phi) +
                   " rad): the " + (L.empty() ? "left" : "right") +
                   " wheel is nowhere above the rail; check the gauge, the flange-back distance "
                   "and the profiles' lateral frames.");
-    dL = solve_depth(L, P0);
-    dR = solve_depth(R, P0);
-    return dL - dR;
   };
-  const double phi = find_root(mismatch, roll_guess, y);
-  // At a fold of the rigid kinematics (a jump of the contact from one zone to another with no
-  // continuous path, e.g. flange root → flange face) the mismatch changes sign without a root:
-  // the row is marked, and left out of the models' table.
-  const double miss = mismatch(phi);  // candidates and depths at the root
-  // The loads: vertical and roll balance of the normals with the axle load W at the centre and
-  // no roll moment from the axle boxes, P_L m_L + P_R m_R = 0, P_L + P_R = W, m the
-  // spring-weighted ∂g/∂φ of each wheel's points. These are the loads whose lateral
-  // components equal −dU/dy (virtual work along the two-contact constraint). P_R < 0 means
-  // the right wheel would lift unless the axle boxes hold it down (a flange contact whose
-  // normal passes below the centre; flange climbing territory).
-  const double mL = mean_slope(L, dL, false), mR = mean_slope(R, dR, true);
-  const double PL = std::abs(mR - mL) > 1e-12 ? W * mR / (mR - mL) : 0.5 * W;
-  const double PR = W - PL;
   ShiftResult r;
   r.y = y;
+  double dL = 0.0, dR = 0.0, phi = roll_guess;
+  // 1. The free wheelset (wheel_rail_pair.hpp): the springs of both wheels carry W at one
+  // depth (Σ P = W) and put no roll moment on it (∂Π/∂φ = 0, a root in φ).
+  bool free = false;
+  {
+    double d = 0.0;
+    auto moment = [&](double ph) {
+      candidates(y, ph, L);
+      candidates(-y, -ph, R);
+      check(ph);
+      d = solve_depth(L, R, W);
+      return spring_roll_moment(L, d) - spring_roll_moment(R, d);
+    };
+    try {
+      phi = find_root(moment, roll_guess, y);
+      // A root to 1e-14 rad leaves a moment of ~ k b² 1e-14 ≈ 1e-5 N m (k ~ 1e9 N/m per wheel);
+      // 1e-6 W · 1 m is far above that and far below a sign change without a root (a wheel
+      // lifting: the load moving away from it over ~1 mm of lever arm, ~1e-3 W m).
+      const double miss = moment(phi);
+      auto loaded = [d](const std::vector<Candidate>& cs) {
+        for (const auto& c : cs)
+          if (d > c.G) return true;
+        return false;
+      };
+      free = std::abs(miss) < 1e-6 * W * 1.0 && loaded(L) && loaded(R) &&
+             std::abs(phi - roll_guess) < 0.02;
+      dL = dR = d;
+    } catch (const Error&) {
+      free = false;
+    }
+  }
+  r.free = free;
+  r.continuous = free;
+  if (!free) {
+    // 2. Where the free wheelset would lift a wheel (steep flange contact): each wheel pressed
+    // into its rail by the static wheel load W/2 (the usual assumption of contact tables; the
+    // axle boxes carry the roll moment that is left), both at the same centre height:
+    // d_L(φ) − d_R(φ) = 0 (d = −z0 per wheel).
+    const double P0 = 0.5 * W;
+    const std::vector<Candidate> none;
+    auto mismatch = [&](double ph) {
+      candidates(y, ph, L);
+      candidates(-y, -ph, R);
+      check(ph);
+      dL = solve_depth(L, none, P0);
+      dR = solve_depth(R, none, P0);
+      return dL - dR;
+    };
+    phi = find_root(mismatch, roll_guess, y);
+    // At a fold of the rigid kinematics (a jump of the contact from one zone to another with
+    // no continuous path, e.g. flange root → flange face) the mismatch changes sign without a
+    // root: the row is marked, and left out of the models' table.
+    r.continuous = std::abs(mismatch(phi)) < 1e-9;  // candidates and depths at the root
+  }
   r.roll = phi;
-  r.continuous = std::abs(miss) < 1e-9;
   r.centre_height = -0.5 * (dL + dR);
-  r.left = finish(L, dL, phi, false, PL);
-  r.right = finish(R, dR, -phi, true, PR);
+  // The roll moment the axle boxes put on the wheelset, ∂Π/∂φ = Σ_R P ∂G̃/∂φ̃ − Σ_L P ∂G/∂φ
+  // (zero to the root's precision for the free wheelset).
+  r.roll_moment = spring_roll_moment(R, dR) - spring_roll_moment(L, dL);
+  r.left = finish(L, dL, phi, false);
+  r.right = finish(R, dR, -phi, true);
+  double load = 0.0;
   for (const auto* w : {&r.left, &r.right})
-    for (const auto& p : w->points) r.lateral_force += p.lateral_force;
-  // The approach of each wheel: its depth below its points' gaps (vertical), averaged with the
-  // stiffness weights of the load split. The rigid profiles' centre height z0 + approach is
-  // what the axle load's potential follows (the Hertz approach itself changes with the contact
-  // curvature along y and is no part of the geometry).
-  auto approach = [](const std::vector<Candidate>& cs, double d) {
-    double sw = 0.0, sa = 0.0;
-    for (const auto& c : cs)
-      if (d > c.G) {
-        const double w = c.Kv * std::sqrt(d - c.G);
-        sw += w;
-        sa += w * (d - c.G);
-      }
-    return sa / sw;
-  };
-  r.approach = 0.5 * (approach(L, dL) + approach(R, dR));
-  r.potential = W * (r.centre_height + r.approach);
+    for (const auto& p : w->points) {
+      r.lateral_force += p.lateral_force;
+      r.spring_energy += 0.4 * p.vertical_force * p.penetration / std::cos(p.angle_track);
+      r.approach += p.vertical_force * p.penetration / std::cos(p.angle_track);
+      load += p.vertical_force;
+    }
+  r.approach /= load;
+  r.potential = W * r.centre_height + r.spring_energy;
   return r;
 }
 
 WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d, double phi,
-                                   bool mirrored, double load) const {
+                                   bool mirrored) const {
   WheelContact w;
   const double nu = set_.poisson_ratio, E = set_.young_modulus;
-  // The springs, at the wheel's static load W/2, fix the approach d. The wheel's balanced load
-  // `load` is shared among its points in proportion to their contact stiffness dP/dδ =
-  // (3/2) Kv √δ at that approach: the split for which the points' normals add up to the
-  // constraint force of the wheel's elastic gap function −d(φ, y) (∂d/∂θ is the same
-  // stiffness-weighted mean of the points' ∂g/∂θ), so that their lateral components equal
-  // −W dz0/dy exactly (virtual work). It tends to the rigid single-point load away from
-  // two-point contact and brings a new point's load in from zero.
-  double stiffness_total = 0.0;
-  for (const auto& c : cands)
-    if (d > c.G) stiffness_total += c.Kv * std::sqrt(d - c.G);
+  // Each point carries its spring's load P = Kv δv^{3/2} (the equilibrium of solve()); its
+  // share is of the wheel's load. Every candidate is kept as a zone with its spring constant
+  // (also the unloaded ones), for the stiffness term of the potential (sweep_summary.hpp).
+  double total = 0.0;
+  for (const auto& c : cands) {
+    w.zones.push_back({c.s, c.Kv});
+    if (d > c.G) total += c.Kv * std::pow(d - c.G, 1.5);
+  }
   for (const auto& c : cands) {
     const double dv = d - c.G;
     if (!(dv > 0.0)) continue;
@@ -400,8 +419,9 @@ WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d
     p.angle = p.angle_track - phi;
     const double ct = std::cos(p.angle_track);
     const double spring = c.Kv * dv * std::sqrt(dv);
-    p.share = c.Kv * std::sqrt(dv) / stiffness_total;
-    p.vertical_force = load * p.share;
+    p.spring_constant = c.Kv;
+    p.vertical_force = spring;
+    p.share = spring / total;
     p.normal_force = p.vertical_force / ct;
     p.penetration = dv * ct;
     p.lateral_force = (mirrored ? -1.0 : 1.0) * p.vertical_force * c.dGdy;
@@ -423,8 +443,7 @@ WheelContact WheelRailPair::finish(const std::vector<Candidate>& cands, double d
   if (w.points.empty()) return w;
   ContactPoint& e = w.equivalent;
   e = w.points.front();
-  // Weights: each point's share of the wheel's contact stiffness (positive, sum 1; the share
-  // of the load too, whose sign they do not follow).
+  // Weights: each point's share of the wheel's load (positive, sum 1).
   double N = 0.0, sx = 0.0, sz = 0.0, r = 0.0, b = 0.0, Y = 0.0, f1 = 0, f2 = 0, f3 = 0, P = 0,
          F = 0;
   for (const auto& p : w.points) {

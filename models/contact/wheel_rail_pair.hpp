@@ -25,33 +25,48 @@
 // dg/ds = 0 with the spline's curvature); minima separated by a bump lower than 1 µm count as
 // one.
 //
-// Kinematics with elastic contact (quasi-elastic). Each candidate j is a Hertz spring,
+// Elastic contact (quasi-elastic). Each candidate j is a Hertz spring,
 // vertical load P_j = Kv_j δv_j^{3/2} for a vertical penetration δv_j = −g_j (Kv from the normal
 // Hertz stiffness of hertz.hpp with the curvatures at the point, times cos^{5/2} γt: the normal
-// approach is δv cos γt and the vertical share of the normal load N cos γt). Each wheel is
-// pressed into its rail by the static wheel load W/2 (the usual assumption of contact tables:
-// the axle boxes carry whatever roll moment is left), which fixes its depth d_w(φ) below the
-// centre: Σ_j P_j = W/2. The roll follows from both wheels at the same centre height,
-// d_L(φ) = d_R(φ) (a root in φ, continued from the previous shift), z0 = −d. A candidate's spring
+// approach is δv cos γt and the vertical share of the normal load N cos γt). A candidate's spring
 // is faded in over its first 10 µm of topographic prominence, so a contact zone that is born
 // or dies (fold of g(s)) inside a penetrated region takes or gives its load continuously.
 // Two-point contact is two candidates of one wheel with δv > 0.
 //
-// Loads and the gravitational force. The wheels' loads come from the vertical and roll balance
-// of the normals with W at the centre: P_L m_L + P_R m_R = 0, P_L + P_R = W, m_w = ∂(−d_w)/∂φ
-// (the stiffness-weighted ∂g/∂φ of the wheel's points; P_R < 0: the wheel would lift, a flange
-// contact whose normal passes below the centre). A wheel's load is shared among its points in
-// proportion to their contact stiffness dP/dδ at the common approach. By virtual work along
-// the two-contact constraint, the lateral force the rails exert on the wheelset held at y,
-//   F(y) = Σ P_j ∂g_j/∂y = −Σ_L P_j tan γt_j + (mirrored right),
-// equals −dU/dy for U = W (z0 + approach), the axle load on the rigid profiles (Weinstock's
-// 3-4, 3-5: the elastic approach, which changes with the contact curvature, is added back). The
-// test checks both away from two-point contact; in two-point rows the stiffness split changes
-// along y and the two differ (see the report). F is continuous through two-point contact.
+// Equilibrium. The wheelset, held at lateral shift y and free in height and roll, loaded by the
+// axle load W at its centre (no roll moment from the axle boxes), takes the minimum over
+// (z0, φ) of the total potential
+//   Π(y, z0, φ) = W z0 + Σ_j (2/5) Kv_j δv_j^{5/2},   δv_j = −z0 − G_j(y, φ)   (G = g − z0),
+// i.e. ∂Π/∂z0 = W − Σ P_j = 0 (vertical balance) and ∂Π/∂φ = −Σ P_j ∂G_j/∂φ = 0 (roll
+// balance), solved as d = −z0 from Σ P = W at each φ, then a root in φ of the roll moment
+// (continued from the previous shift). Each point carries its spring's load (no load split
+// rule); the wheels' loads follow from the roll balance (P_L − P_R ≈ W y/l on a cone: the
+// contact points stay while the centre moves — half of Weinstock's Kg = 2αW/l).
+// Where a flange contact is steeper than about atan(b/r) ≈ 58° its normal passes below the
+// centre and the free wheelset would lift the other wheel (climb): there (ShiftResult::free
+// false) each wheel is pressed into its rail by W/2 (the usual assumption of contact tables:
+// the axle boxes carry the roll moment M that is left), both at the same centre height,
+// d_L(φ) = d_R(φ), a root in φ.
+//
+// The gravitational force, two derivations. The lateral force the rails exert on the wheelset,
+//   F(y) = Σ P_j ∂G_j/∂y = −Σ_L P_j tan γt_j + (mirrored right),
+// the lateral components of the contact normals; and the potential energy of the wheelset held
+// at y along this constrained motion,
+//   Π*(y) = W z0 + Σ_j (2/5) Kv_j δv_j^{5/2}   (axle load and Hertz springs, δv_j = −z0 − G_j),
+// whose derivative is (chain rule; ∂Π/∂z0 = W − Σ P = 0, ∂G_j/∂s = 0 at each gap minimum)
+//   dΠ*/dy = −F + M φ'(y) + Σ_j (2/5) δv_j^{5/2} dKv_j/dy,   M = ∂Π/∂φ
+// — M the roll moment the axle boxes apply (zero for the free wheelset, and so in tread and
+// shallow flange contact), whose work along the roll is the second term; the third is the
+// springs' energy change at frozen approach when the curvature at the moving contact point
+// (or a zone's fade-in weight) changes Kv. sweep_summary.hpp's potential_force adds both back.
+// The identity holds in one- and two-point rows alike; the earlier version took the potential
+// without the springs' energy and split each wheel's load by contact stiffness, and the two
+// derivations differed by up to 60 % in kg where the pair is two-point (S1002/UIC60 centred).
+// F is continuous through two-point contact.
 //
 // Folds. Where the contact has to jump between zones with no continuous two-wheel solution (the
-// S1002 flange root → flange face), d_L − d_R changes sign without a root; such rows are marked
-// (ShiftResult::continuous) and left out of the models' table.
+// S1002 flange root → flange face), the roll moment changes sign without a root; such rows are
+// marked (ShiftResult::continuous) and left out of the models' table.
 //
 // Per contact point: principal curvatures (rolling direction: the wheel's cos γ / r, the rail
 // straight; across: the two profile curvatures), Hertz a, b under the point's normal load, and
@@ -95,7 +110,8 @@ struct ContactPoint {
   double angle_track = 0.0;                // the same in the track frame
   double penetration = 0.0;                // normal approach δn, m
   double normal_force = 0.0;               // N
-  double share = 0.0;                      // of the wheel's load (its contact-stiffness share)
+  double share = 0.0;                      // of the wheel's load
+  double spring_constant = 0.0;            // Kv, N/m^{3/2}: vertical P = Kv δv^{3/2}
   double vertical_force = 0.0;             // P, N
   double lateral_force = 0.0;              // on the wheelset, + to the left, N
   double curvature_wheel = 0.0;            // across the rolling direction, 1/m (+: convex)
@@ -110,19 +126,29 @@ struct ContactPoint {
 // points' shares (the angle of the resultant normal where all loads are positive); a and b of the
 // heaviest point with C11, C22 (C23) scaled so that G a b C (G (ab)^{3/2} C23) is the sum over the
 // points (linear creep coefficients add for patches that see the same creepage).
+// A contact zone of a wheel (a local minimum of its gap, loaded or not): wheel coordinate and
+// vertical spring constant Kv (N/m^{3/2}, with its fade-in weight).
+struct ContactZone {
+  double s_wheel = 0.0, spring_constant = 0.0;
+};
+
 struct WheelContact {
   std::vector<ContactPoint> points;
+  std::vector<ContactZone> zones;  // all candidates of the search (points: the loaded ones)
   ContactPoint equivalent;
   bool two_point() const { return points.size() >= 2; }
 };
 
 struct ShiftResult {
-  double y = 0.0;            // m
-  double roll = 0.0;         // rad
-  double centre_height = 0;  // z0, m above the rail top
-  double approach = 0.0;     // mean elastic approach of the two wheels (vertical), m
-  double potential = 0.0;    // U = W (z0 + approach): the axle load on the rigid profiles, J
-  double lateral_force = 0;  // Σ of the contact normals' lateral components, N (+ left)
+  double y = 0.0;              // m
+  double roll = 0.0;           // rad
+  double centre_height = 0;    // z0, m above the rail top
+  double approach = 0.0;       // load-weighted mean vertical elastic approach, m
+  double spring_energy = 0.0;  // Σ (2/5) Kv δv^{5/2} of the loaded springs, J
+  double potential = 0.0;      // Π* = W z0 + spring_energy, J
+  double roll_moment = 0.0;    // M = ∂Π/∂φ, applied by the axle boxes (+ as φ), N m
+  bool free = true;            // the free wheelset's equilibrium (else W/2 per wheel)
+  double lateral_force = 0;    // Σ of the contact normals' lateral components, N (+ left)
   // False at a fold of the rigid kinematics: no continuous two-wheel contact exists here (the
   // contact jumps); the values are those at the jump, and the models' table leaves the row out.
   bool continuous = true;
@@ -157,8 +183,7 @@ class WheelRailPair {
  private:
   struct Candidate;
   void candidates(double y, double phi, std::vector<Candidate>& out) const;
-  WheelContact finish(const std::vector<Candidate>& c, double d, double phi, bool mirrored,
-                      double load) const;
+  WheelContact finish(const std::vector<Candidate>& c, double d, double phi, bool mirrored) const;
 
   PairSettings set_;
   ProfileCurve wheel_, rail_;

@@ -124,45 +124,53 @@ TEST(ManchesterPair, IsSymmetric) {
   }
 }
 
-// The gravitational force two ways: the lateral components of the contact normals (the
-// wheels' loads from the vertical and roll balance, shared among a wheel's points by contact
-// stiffness), and −dU/dy, U = W z0 the potential of the axle load. Virtual work along the
-// two-contact constraint makes them equal; the remainder is the central difference over
-// ±0.05 mm, h² F'''/6 ≈ 4e-10 m² · |F'''|: on the tread |F'''| ≲ kg/(1 mm)² ≈ 2e12 N/m³, so
-// ≲ 1 N; tolerance 1 % of |F| + 50 N. U uses the rigid profiles' centre height (z0 plus the
-// wheels' elastic approach), since the Hertz approach at W/2 changes with the contact
-// curvature along y (W dδ/dy ~ 100 N) and is no part of the geometry. Not compared: two-point
-// rows (see below), rows within 0.1 mm of a change of the
-// number of contact points (a zone fading in or out by its prominence, whose weight the
-// stiffness split does not differentiate, and the √ onset of its load), and the flange root
-// beyond 5.9 mm, where F rises by 30 % per 0.1 mm and the central difference is no longer a
-// reference. Continuity is checked to the flange face (|y| <= 6.2 mm; beyond it the
-// kinematics fold, see below).
-// Continuity: from one row to the next the force changes by less than 0.05 W per 0.05 mm also
-// through the two-point intervals (a rigid jump from tread to flange root would change it by
+// The gravitational force two ways (wheel_rail_pair.hpp): the lateral components of the
+// contact normals F, and the potential energy of the axle load and the Hertz springs along the
+// constrained motion, F = −dΠ*/dy + M φ' + Σ (2/5) δv^{5/2} dKv/dy (potential_force). The
+// identity is exact (chain rule and the equilibrium), so the remainder is the central
+// difference over ±h = ±0.05 mm: h² Π'''/6 = h² F''/6. Away from load transfers |F''| ≲
+// kg/(1 mm) ≈ 3e9 N/m², i.e. ≲ 1.3 N; where load moves between two points of a wheel (kg from
+// 3e6 to 2e7 N/m within ~0.5 mm, |F''| ≲ 4e10 N/m²) ≲ 17 N; so 0.2 % of |F| + 20 N, in the
+// two-point rows as in the others. Where F has a kink (kg jumps: the spline's curvature
+// derivative jumps at a profile's arc joints and the load moves faster) or a point's load
+// starts (∝ (y − y0)^{3/2}, F'' unbounded) the central difference is the mean of F over
+// [y − h, y + h], off F(y) by at most h |ΔF'|/2: that term is added with ΔF' the difference of
+// the normals' kg over the neighbours. Not compared: rows whose differences straddle a jump of the
+// kinematics — a change of branch of the roll root (the W/2-per-wheel roll equation has
+// several roots in two-point contact; S1002/UIC60 changes branch at 0.21 mm), seen as a roll
+// second difference > 1e-6 rad against ≲ 1e-7 rad on a branch — and the flange root beyond
+// 5.9 mm, where F rises by 30 % per 0.1 mm and h² F''/6 is no longer small.
+// Continuity is checked to the flange face (|y| <= 6.2 mm; beyond it the kinematics fold):
+// from one row to the next the force changes by less than 0.05 W per 0.05 mm also through the
+// two-point intervals (a rigid jump from tread to flange root would change it by
 // W (tan 0.5 − tan 0.1) ≈ 0.45 W in one row).
 TEST(ManchesterPair, GravitationalForceFromPotentialEqualsNormalsAndIsContinuous) {
   const auto& sw = manchester_sweep();
   const double W = manchester().axle_load;
-  int two_point_rows = 0, compared = 0;
-  for (std::size_t i = 1; i + 1 < sw.size(); ++i) {
+  int two_point_rows = 0, compared_two_point = 0, compared = 0;
+  for (std::size_t i = 2; i + 2 < sw.size(); ++i) {
     if (std::abs(sw[i].y) > 6.2e-3) continue;
     const double F = sw[i].lateral_force;
     ASSERT_TRUE(sw[i].continuous) << sw[i].y;
     EXPECT_LT(std::abs(sw[i + 1].lateral_force - F), 0.05 * W) << sw[i].y;
-    two_point_rows += sw[i].left.two_point();
-    bool steady = std::abs(sw[i].y) <= 5.9e-3 && i >= 2 && i + 2 < sw.size();
-    for (std::size_t j = i - 2; steady && j <= i + 2; ++j)
-      steady = sw[j].left.points.size() == sw[i].left.points.size() &&
-               sw[j].right.points.size() == sw[i].right.points.size();
-    // Two-point rows: the stiffness weights of the split change along y, a term the split
-    // does not carry; there the two differ by up to ~30 % (reported, not a reference).
-    if (!steady || sw[i].left.two_point() || sw[i].right.two_point()) continue;
+    const bool two = sw[i].left.two_point() || sw[i].right.two_point();
+    two_point_rows += two;
+    bool branch_change = false;
+    for (std::size_t j = i - 1; j <= i + 1; ++j)
+      branch_change =
+          branch_change || std::abs(sw[j + 1].roll - 2 * sw[j].roll + sw[j - 1].roll) > 1e-6;
+    if (branch_change || std::abs(sw[i].y) > 5.9e-3) continue;
     ++compared;
-    EXPECT_NEAR(contact::potential_force(sw, i), F, 0.01 * std::abs(F) + 50.0) << sw[i].y;
+    compared_two_point += two;
+    const double kink = 0.5 * (sw[i + 1].y - sw[i].y) *
+                        std::abs(contact::gravitational_stiffness(sw, i + 1) -
+                                 contact::gravitational_stiffness(sw, i - 1));
+    EXPECT_NEAR(contact::potential_force(sw, i), F, 2e-3 * std::abs(F) + 20.0 + kink)
+        << sw[i].y << (two ? " (two-point)" : "");
   }
   EXPECT_GT(two_point_rows, 10);  // the sweep does pass through two-point contact
-  EXPECT_GT(compared, 100);
+  EXPECT_GT(compared_two_point, 30);
+  EXPECT_GT(compared, 150);
 }
 
 // Beyond the flange root the S1002 flange face (1.2 rad) takes over with no continuous path
