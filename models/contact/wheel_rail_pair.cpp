@@ -389,6 +389,13 @@ ShiftResult WheelRailPair::solve(double y, double roll_guess) const {
       load += p.vertical_force;
     }
   r.approach /= load;
+  // Gravitational yaw stiffness (wheel_rail_pair.hpp): −Σ P ∂²G/∂ψ², ∂²G/∂ψ² = b tan γt − r tan²
+  // γt.
+  for (const auto* w : {&r.left, &r.right})
+    for (const auto& p : w->points) {
+      const double tg = std::tan(p.angle_track);
+      r.yaw_stiffness += p.vertical_force * (p.rolling_radius * tg * tg - p.contact_position * tg);
+    }
   r.potential = W * r.centre_height + r.spring_energy;
   return r;
 }

@@ -64,6 +64,23 @@
 // derivations differed by up to 60 % in kg where the pair is two-point (S1002/UIC60 centred).
 // F is continuous through two-point contact.
 //
+// Gravitational yaw stiffness (the wheelset yawed by ψ about the vertical at fixed y, from the
+// potential; ψ enters only here, not in the search). The yawed left wheel's profile point
+// (b, r) sweeps the circle X = −b sin ψ + r sin θ cos ψ, Y = y + b cos ψ + r sin θ sin ψ,
+// Z = z0 − r cos θ (roll neglected in this term: O(φ) ≲ 1e-3 relative in tread contact; exact
+// at y = 0). The rail is a prism along X, so the gap g = Z − H(Y) is least at tan θ = H' sin ψ,
+// θ ≈ H' ψ, where (H'' terms are O(ψ⁴))
+//   g = g0 + r θ²/2 + H' b ψ²/2 − H' r θ ψ = g0 + (ψ²/2)(b tan γt − r tan² γt).
+// g is even in ψ (the reflection X → −X), so at ψ = 0 the first derivatives of Π vanish and
+// the ψ-row of its Hessian decouples from z0 and φ: the stiffness of the reduced potential is
+//   k_ψ = d²Π*/dψ² = −Σ_j P_j ∂²G_j/∂ψ² = Σ_j P_j (r_j tan² γt_j − b_j tan γt_j)
+// (both wheels: the mirror image maps ψ to −ψ). Second derivation, the yaw moment of the contact
+// normals: they lie in the Y–Z plane (prismatic rail), act at X_j ≈ (r tan γt − b) ψ with the
+// lateral components −P tan γt, so M_z = Σ X_j F_Y = −k_ψ ψ: the same. For coned wheels on
+// knife edges (P = W/2, tan γt = α, b = l) k_ψ = −W α (l − α r): negative (destabilising), the
+// known −W l α, as each wheel's contact moves inward (b cos ψ) onto the smaller radius and the
+// wheelset sinks.
+//
 // Folds. Where the contact has to jump between zones with no continuous two-wheel solution (the
 // S1002 flange root → flange face), the roll moment changes sign without a root; such rows are
 // marked (ShiftResult::continuous) and left out of the models' table.
@@ -148,6 +165,7 @@ struct ShiftResult {
   double potential = 0.0;      // Π* = W z0 + spring_energy, J
   double roll_moment = 0.0;    // M = ∂Π/∂φ, applied by the axle boxes (+ as φ), N m
   bool free = true;            // the free wheelset's equilibrium (else W/2 per wheel)
+  double yaw_stiffness = 0.0;  // gravitational yaw stiffness k_ψ = d²Π*/dψ² at ψ = 0, N m/rad
   double lateral_force = 0;    // Σ of the contact normals' lateral components, N (+ left)
   // False at a fold of the rigid kinematics: no continuous two-wheel contact exists here (the
   // contact jumps); the values are those at the jump, and the models' table leaves the row out.

@@ -140,6 +140,9 @@ int run_contact(const ContactOptions& o) {
                  ? -(contact::potential_force(sw, i0 + 1) - contact::potential_force(sw, i0 - 1)) /
                        (sw[i0 + 1].y - sw[i0 - 1].y)
                  : NAN);
+  fmt::print(
+      "  gravitational yaw stiffness k_psi = {:.4g} N m/rad (from the potential, at fixed y)\n",
+      c.yaw_stiffness);
   const auto y = contact::shifts(sw);
   const auto dr = contact::rolling_radius_difference(sw);
   fmt::print("\nequivalent conicity (EN 15302):\n  amplitude [mm]  harmonic  kinematic\n");

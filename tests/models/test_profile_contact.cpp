@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include "models/contact/conicity.hpp"
@@ -166,6 +167,81 @@ TEST(ProfileContact, ConeOnKnifeEdgeMatchesTheExactRigidSolution) {
   EXPECT_NEAR(te, alpha * (1 + alpha * rp / lc), 3e-3 * alpha);
   EXPECT_NEAR(equivalent_conicity_kinematic(y, dr, 5e-3, lc, c0.left.equivalent.rolling_radius), te,
               1e-5 * alpha);
+}
+
+// ---- Gravitational yaw stiffness: a cone on a knife edge ---------------------------------
+//
+// Derivation (wheel_rail_pair.hpp): yawed by ψ about the vertical, the left wheel's profile point
+// (b, r) sweeps X = −b sin ψ + r sin θ cos ψ, Y = y + b cos ψ + r sin θ sin ψ, Z = z0 − r cos θ;
+// the rail is a prism along X, so its gap g = Z − H(Y) is least at tan θ = H' sin ψ, and there
+// g = g0 + (ψ²/2)(b tan γ − r tan² γ) + O(ψ⁴). A cone (tan γ = α) centred on two knife edges
+// (the 2 mm crown: contact where its slope is α) carries W/2 per wheel at b = lc, r = rc, and
+// sinks by (ψ²/2)(α lc − α² rc) — both wheels alike (the mirror image of the right wheel at ψ
+// is the left at −ψ, and g is even in ψ), so no roll. The potential W z0 then has
+//   k_ψ = W d²z0/dψ² = −W α (lc − α rc),
+// the known destabilising −W l α with its O(α r/l) correction. The reference here is neither
+// that expansion nor the search: the rise z0(ψ) computed directly, by minimising the gap over
+// the yawed cone's surface (b, θ) above the exact circle of the crown (nested golden sections
+// to 1e-13 m and 1e-12 rad), at ψ = ±2 mrad, k = 2 W Δz0/ψ². Its error: the O(ψ⁴) rest,
+// relative ψ² ≈ 4e-6, and the minimisation, 1e-16 m in g against Δz0 ≈ 7e-8 m. The search's
+// value differs from it by the elastic approach (E = 1e16 Pa: ~7e-8 m, changing lc by ~α·7e-8)
+// and the spline of the sampled crown (slope to ~1e-7 rad, so lc to ~1e-7 rho / α ... ≲ 1e-8 m):
+// 1e-5 relative; checked to 1e-4. The closed form (with the exact lc, rc of the ψ = 0 minimum)
+// is checked to the same.
+TEST(ProfileContact, ConeOnKnifeEdgeYawStiffnessMatchesTheYawedSurface) {
+  const double alpha = 0.05, rho = 2e-3, r0 = 0.46, W = 1e5;
+  PairSettings set;
+  set.gauge = 1.435;
+  set.flange_back_distance = 1.36;
+  set.rolling_radius = r0;
+  set.axle_load = W;
+  set.young_modulus = 1e16;
+  const WheelRailPair pair(sampled(
+                               -0.06, 0.06, 5e-4, [=](double s) { return -alpha * s; }, "cone"),
+                           crown_rail(rho), set);
+  const double Yc = pair.rail_lateral(0.0), l = pair.wheel_position(0.0);
+  auto golden = [](auto f, double a, double b, double tol) {
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double c = b - g * (b - a), d = a + g * (b - a), fc = f(c), fd = f(d);
+    while (b - a > tol) {
+      if (fc < fd) {
+        b = d, d = c, fd = fc, c = b - g * (b - a), fc = f(c);
+      } else {
+        a = c, c = d, fc = fd, d = a + g * (b - a), fd = f(d);
+      }
+    }
+    return 0.5 * (a + b);
+  };
+  // Least gap of the yawed left wheel (centre at y = 0, z0 = 0, no roll) over the crown circle,
+  // and where: b of the minimum.
+  auto least_gap = [&](double psi, double* b_at) {
+    auto gap = [&](double b, double th) {
+      const double R = r0 - alpha * (b - l);
+      const double Y = b * std::cos(psi) + R * std::sin(th) * std::sin(psi) - Yc;
+      if (std::abs(Y) >= rho) return 1.0;
+      return -R * std::cos(th) - (-rho + std::sqrt(rho * rho - Y * Y));
+    };
+    auto over_b = [&](double th) {
+      return golden([&](double b) { return gap(b, th); }, Yc - 1e-3, Yc + 1e-3, 1e-13);
+    };
+    const double th = golden([&](double t) { return gap(over_b(t), t); }, -0.01, 0.01, 1e-12);
+    const double b = over_b(th);
+    if (b_at) *b_at = b;
+    return gap(b, th);
+  };
+  const double psi = 2e-3;
+  double lc = 0.0;
+  const double g0 = least_gap(0.0, &lc);
+  const double rise = -0.5 * (least_gap(psi, nullptr) + least_gap(-psi, nullptr)) + g0;
+  const double k_surface = 2.0 * W * rise / (psi * psi);
+  const double rc = r0 - alpha * (lc - l);
+  const double k_closed = -W * alpha * (lc - alpha * rc);
+  EXPECT_NEAR(k_surface, k_closed, 1e-4 * std::abs(k_closed));
+  const ShiftResult c0 = pair.solve(0.0);
+  EXPECT_NEAR(c0.yaw_stiffness, k_surface, 1e-4 * std::abs(k_surface));
+  EXPECT_LT(c0.yaw_stiffness, 0.0);  // destabilising
+  std::printf("k_psi: surface %.8g, closed form %.8g, search %.8g N m/rad\n", k_surface, k_closed,
+              c0.yaw_stiffness);
 }
 
 // ---- Circular-arc wheels on circular-arc rails ------------------------------------------------
