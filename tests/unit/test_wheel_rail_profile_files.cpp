@@ -135,10 +135,11 @@ TEST(ManchesterPair, IsSymmetric) {
 // derivative jumps at a profile's arc joints and the load moves faster) or a point's load
 // starts (∝ (y − y0)^{3/2}, F'' unbounded) the central difference is the mean of F over
 // [y − h, y + h], off F(y) by at most h |ΔF'|/2: that term is added with ΔF' the difference of
-// the normals' kg over the neighbours. Not compared: rows whose differences straddle a jump of the
-// kinematics — a change of branch of the roll root (the W/2-per-wheel roll equation has
-// several roots in two-point contact; S1002/UIC60 changes branch at 0.21 mm), seen as a roll
-// second difference > 1e-6 rad against ≲ 1e-7 rad on a branch — and the flange root beyond
+// the normals' kg over the neighbours. Not compared: rows whose differences straddle a jump
+// of the kinematics — on S1002/UIC60 at ±0.205 mm the free wheelset's roll moment jumps in φ
+// (the search's set of candidate zones changes; no root there, the roll steps by 4e-6 rad and F
+// by 0.7 kN: a known defect, see models/contact/README.md), seen as a roll second difference
+// > 1e-6 rad against ≲ 1e-7 rad elsewhere — and the flange root beyond
 // 5.9 mm, where F rises by 30 % per 0.1 mm and h² F''/6 is no longer small.
 // Continuity is checked to the flange face (|y| <= 6.2 mm; beyond it the kinematics fold):
 // from one row to the next the force changes by less than 0.05 W per 0.05 mm also through the
