@@ -268,14 +268,15 @@ double spring_roll_moment(const std::vector<C>& cands, double d) {
   return m;
 }
 
-// Root of f near `guess`: bracket by steps growing from 2e-6 rad, then Illinois to 1e-14 rad.
+// Root of f near `guess`: bracket by steps growing from 2e-6 rad up to `reach`, then Illinois
+// to 1e-14 rad.
 template <class F>
-double find_root(F& f, double guess, double y) {
+double find_root(F& f, double guess, double y, double reach = 0.3) {
   double a = guess, fa = f(a);
   if (fa == 0.0) return a;
   double b = a, fb = fa;
   bool ok = false;
-  for (double h = 2e-6; h < 0.3 && !ok; h *= 4.0)
+  for (double h = 2e-6; h < reach && !ok; h *= 4.0)
     for (double sgn : {fa > 0 ? -1.0 : 1.0, fa > 0 ? 1.0 : -1.0}) {
       const double x = guess + sgn * h;
       const double fx = f(x);
@@ -286,7 +287,8 @@ double find_root(F& f, double guess, double y) {
     }
   if (!ok)
     throw Error("wheel/rail profiles: no roll found at lateral shift " + num(y * 1e3) +
-                " mm that lets both wheels touch their rails (searched to 0.3 rad).");
+                " mm that lets both wheels touch their rails (searched to " + num(reach) +
+                " rad).");
   int side = 0;
   for (int it = 0; it < 200 && std::abs(b - a) > 1e-14 && fb != 0.0; ++it) {
     const double x = (a * fb - b * fa) / (fb - fa);
@@ -333,7 +335,7 @@ ShiftResult WheelRailPair::solve(double y, double roll_guess) const {
       return spring_roll_moment(L, d) - spring_roll_moment(R, d);
     };
     try {
-      phi = find_root(moment, roll_guess, y);
+      phi = find_root(moment, roll_guess, y, 0.02);  // farther is refused below anyway
       // A root to 1e-14 rad leaves a moment of ~ k b² 1e-14 ≈ 1e-5 N m (k ~ 1e9 N/m per wheel);
       // 1e-6 W · 1 m is far above that and far below a sign change without a root (a wheel
       // lifting: the load moving away from it over ~1 mm of lever arm, ~1e-3 W m).
