@@ -308,7 +308,7 @@ double find_root(F& f, double guess, double y, double reach = 0.3) {
 
 }  // namespace
 
-ShiftResult WheelRailPair::solve(double y, double roll_guess) const {
+ShiftResult WheelRailPair::solve(double y, double roll_guess, bool free_allowed) const {
   const double W = set_.axle_load;
   std::vector<Candidate> L, R;
   auto check = [&](double phi) {
@@ -325,7 +325,7 @@ ShiftResult WheelRailPair::solve(double y, double roll_guess) const {
   // 1. The free wheelset (wheel_rail_pair.hpp): the springs of both wheels carry W at one
   // depth (Σ P = W) and put no roll moment on it (∂Π/∂φ = 0, a root in φ).
   bool free = false;
-  {
+  if (free_allowed) {
     double d = 0.0;
     auto moment = [&](double ph) {
       candidates(y, ph, L);
@@ -495,9 +495,12 @@ std::vector<ShiftResult> WheelRailPair::sweep(const std::vector<double>& y) cons
   std::size_t i0 = 0;
   for (std::size_t i = 1; i < n; ++i)
     if (std::abs(y[i]) < std::abs(y[i0])) i0 = i;
+  // Outwards from the first row where the free wheelset would lift a wheel, W/2 per wheel on
+  // (no switching back where a steeper flange lets it balance again with the other wheel all
+  // but lifted: the force would double in one row).
   out[i0] = solve(y[i0], 0.0);
-  for (std::size_t i = i0 + 1; i < n; ++i) out[i] = solve(y[i], out[i - 1].roll);
-  for (std::size_t i = i0; i-- > 0;) out[i] = solve(y[i], out[i + 1].roll);
+  for (std::size_t i = i0 + 1; i < n; ++i) out[i] = solve(y[i], out[i - 1].roll, out[i - 1].free);
+  for (std::size_t i = i0; i-- > 0;) out[i] = solve(y[i], out[i + 1].roll, out[i + 1].free);
   return out;
 }
 

@@ -46,7 +46,9 @@
 // centre and the free wheelset would lift the other wheel (climb): there (ShiftResult::free
 // false) each wheel is pressed into its rail by W/2 (the usual assumption of contact tables:
 // the axle boxes carry the roll moment M that is left), both at the same centre height,
-// d_L(φ) = d_R(φ), a root in φ.
+// d_L(φ) = d_R(φ), a root in φ; a sweep keeps to it from there outwards (on S1002/UIC60 the
+// free wheelset balances again from 7.9 mm with the other wheel all but lifted, at twice the
+// force).
 //
 // The gravitational force, two derivations. The lateral force the rails exert on the wheelset,
 //   F(y) = Σ P_j ∂G_j/∂y = −Σ_L P_j tan γt_j + (mirrored right),
@@ -180,8 +182,10 @@ class WheelRailPair {
 
   // Equilibrium at lateral shift y (m). `roll_guess` starts the roll search (continuation).
   // Throws vdsim::Error (naming the wheel file) when the wheel does not reach the rail.
-  ShiftResult solve(double y, double roll_guess = 0.0) const;
-  // solve() over sorted shifts, continued outwards from the one nearest 0.
+  // `free_allowed` false: W/2 per wheel without trying the free wheelset.
+  ShiftResult solve(double y, double roll_guess = 0.0, bool free_allowed = true) const;
+  // solve() over sorted shifts, continued outwards from the one nearest 0; from the first row
+  // (outwards) that is not free on, W/2 per wheel.
   std::vector<ShiftResult> sweep(const std::vector<double>& y) const;
 
   const PairSettings& settings() const { return set_; }
