@@ -25,33 +25,67 @@
 // dg/ds = 0 with the spline's curvature); minima separated by a bump lower than 1 µm count as
 // one.
 //
-// Kinematics with elastic contact (quasi-elastic). Each candidate j is a Hertz spring,
+// Elastic contact (quasi-elastic). Each candidate j is a Hertz spring,
 // vertical load P_j = Kv_j δv_j^{3/2} for a vertical penetration δv_j = −g_j (Kv from the normal
 // Hertz stiffness of hertz.hpp with the curvatures at the point, times cos^{5/2} γt: the normal
-// approach is δv cos γt and the vertical share of the normal load N cos γt). Each wheel is
-// pressed into its rail by the static wheel load W/2 (the usual assumption of contact tables:
-// the axle boxes carry whatever roll moment is left), which fixes its depth d_w(φ) below the
-// centre: Σ_j P_j = W/2. The roll follows from both wheels at the same centre height,
-// d_L(φ) = d_R(φ) (a root in φ, continued from the previous shift), z0 = −d. A candidate's spring
+// approach is δv cos γt and the vertical share of the normal load N cos γt). A candidate's spring
 // is faded in over its first 10 µm of topographic prominence, so a contact zone that is born
 // or dies (fold of g(s)) inside a penetrated region takes or gives its load continuously.
 // Two-point contact is two candidates of one wheel with δv > 0.
 //
-// Loads and the gravitational force. The wheels' loads come from the vertical and roll balance
-// of the normals with W at the centre: P_L m_L + P_R m_R = 0, P_L + P_R = W, m_w = ∂(−d_w)/∂φ
-// (the stiffness-weighted ∂g/∂φ of the wheel's points; P_R < 0: the wheel would lift, a flange
-// contact whose normal passes below the centre). A wheel's load is shared among its points in
-// proportion to their contact stiffness dP/dδ at the common approach. By virtual work along
-// the two-contact constraint, the lateral force the rails exert on the wheelset held at y,
-//   F(y) = Σ P_j ∂g_j/∂y = −Σ_L P_j tan γt_j + (mirrored right),
-// equals −dU/dy for U = W (z0 + approach), the axle load on the rigid profiles (Weinstock's
-// 3-4, 3-5: the elastic approach, which changes with the contact curvature, is added back). The
-// test checks both away from two-point contact; in two-point rows the stiffness split changes
-// along y and the two differ (see the report). F is continuous through two-point contact.
+// Equilibrium. The wheelset, held at lateral shift y and free in height and roll, loaded by the
+// axle load W at its centre (no roll moment from the axle boxes), takes the minimum over
+// (z0, φ) of the total potential
+//   Π(y, z0, φ) = W z0 + Σ_j (2/5) Kv_j δv_j^{5/2},   δv_j = −z0 − G_j(y, φ)   (G = g − z0),
+// i.e. ∂Π/∂z0 = W − Σ P_j = 0 (vertical balance) and ∂Π/∂φ = −Σ P_j ∂G_j/∂φ = 0 (roll
+// balance), solved as d = −z0 from Σ P = W at each φ, then a root in φ of the roll moment
+// (continued from the previous shift). Each point carries its spring's load (no load split
+// rule); the wheels' loads follow from the roll balance (P_L − P_R ≈ W y/l on a cone: the
+// contact points stay while the centre moves — half of Weinstock's Kg = 2αW/l).
+// Where a flange contact is steeper than about atan(b/r) ≈ 58° its normal passes below the
+// centre and the free wheelset would lift the other wheel (climb): there (ShiftResult::free
+// false) each wheel is pressed into its rail by W/2 (the usual assumption of contact tables:
+// the axle boxes carry the roll moment M that is left), both at the same centre height,
+// d_L(φ) = d_R(φ), a root in φ; a sweep keeps to it from there outwards (on S1002/UIC60 the
+// free wheelset balances again from 7.9 mm with the other wheel all but lifted, at twice the
+// force).
+//
+// The gravitational force, two derivations. The lateral force the rails exert on the wheelset,
+//   F(y) = Σ P_j ∂G_j/∂y = −Σ_L P_j tan γt_j + (mirrored right),
+// the lateral components of the contact normals; and the potential energy of the wheelset held
+// at y along this constrained motion,
+//   Π*(y) = W z0 + Σ_j (2/5) Kv_j δv_j^{5/2}   (axle load and Hertz springs, δv_j = −z0 − G_j),
+// whose derivative is (chain rule; ∂Π/∂z0 = W − Σ P = 0, ∂G_j/∂s = 0 at each gap minimum)
+//   dΠ*/dy = −F + M φ'(y) + Σ_j (2/5) δv_j^{5/2} dKv_j/dy,   M = ∂Π/∂φ
+// — M the roll moment the axle boxes apply (zero for the free wheelset, and so in tread and
+// shallow flange contact), whose work along the roll is the second term; the third is the
+// springs' energy change at frozen approach when the curvature at the moving contact point
+// (or a zone's fade-in weight) changes Kv. sweep_summary.hpp's potential_force adds both back.
+// The identity holds in one- and two-point rows alike; the earlier version took the potential
+// without the springs' energy and split each wheel's load by contact stiffness, and the two
+// derivations differed by up to 60 % in kg where the pair is two-point (S1002/UIC60 centred).
+// F is continuous through two-point contact.
+//
+// Gravitational yaw stiffness (the wheelset yawed by ψ about the vertical at fixed y, from the
+// potential; ψ enters only here, not in the search). The yawed left wheel's profile point
+// (b, r) sweeps the circle X = −b sin ψ + r sin θ cos ψ, Y = y + b cos ψ + r sin θ sin ψ,
+// Z = z0 − r cos θ (roll neglected in this term: O(φ) ≲ 1e-3 relative in tread contact; exact
+// at y = 0). The rail is a prism along X, so the gap g = Z − H(Y) is least at tan θ = H' sin ψ,
+// θ ≈ H' ψ, where (H'' terms are O(ψ⁴))
+//   g = g0 + r θ²/2 + H' b ψ²/2 − H' r θ ψ = g0 + (ψ²/2)(b tan γt − r tan² γt).
+// g is even in ψ (the reflection X → −X), so at ψ = 0 the first derivatives of Π vanish and
+// the ψ-row of its Hessian decouples from z0 and φ: the stiffness of the reduced potential is
+//   k_ψ = d²Π*/dψ² = −Σ_j P_j ∂²G_j/∂ψ² = Σ_j P_j (r_j tan² γt_j − b_j tan γt_j)
+// (both wheels: the mirror image maps ψ to −ψ). Second derivation, the yaw moment of the contact
+// normals: they lie in the Y–Z plane (prismatic rail), act at X_j ≈ (r tan γt − b) ψ with the
+// lateral components −P tan γt, so M_z = Σ X_j F_Y = −k_ψ ψ: the same. For coned wheels on
+// knife edges (P = W/2, tan γt = α, b = l) k_ψ = −W α (l − α r): negative (destabilising), the
+// known −W l α, as each wheel's contact moves inward (b cos ψ) onto the smaller radius and the
+// wheelset sinks.
 //
 // Folds. Where the contact has to jump between zones with no continuous two-wheel solution (the
-// S1002 flange root → flange face), d_L − d_R changes sign without a root; such rows are marked
-// (ShiftResult::continuous) and left out of the models' table.
+// S1002 flange root → flange face), the roll moment changes sign without a root; such rows are
+// marked (ShiftResult::continuous) and left out of the models' table.
 //
 // Per contact point: principal curvatures (rolling direction: the wheel's cos γ / r, the rail
 // straight; across: the two profile curvatures), Hertz a, b under the point's normal load, and
@@ -95,7 +129,8 @@ struct ContactPoint {
   double angle_track = 0.0;                // the same in the track frame
   double penetration = 0.0;                // normal approach δn, m
   double normal_force = 0.0;               // N
-  double share = 0.0;                      // of the wheel's load (its contact-stiffness share)
+  double share = 0.0;                      // of the wheel's load
+  double spring_constant = 0.0;            // Kv, N/m^{3/2}: vertical P = Kv δv^{3/2}
   double vertical_force = 0.0;             // P, N
   double lateral_force = 0.0;              // on the wheelset, + to the left, N
   double curvature_wheel = 0.0;            // across the rolling direction, 1/m (+: convex)
@@ -110,19 +145,30 @@ struct ContactPoint {
 // points' shares (the angle of the resultant normal where all loads are positive); a and b of the
 // heaviest point with C11, C22 (C23) scaled so that G a b C (G (ab)^{3/2} C23) is the sum over the
 // points (linear creep coefficients add for patches that see the same creepage).
+// A contact zone of a wheel (a local minimum of its gap, loaded or not): wheel coordinate and
+// vertical spring constant Kv (N/m^{3/2}, with its fade-in weight).
+struct ContactZone {
+  double s_wheel = 0.0, spring_constant = 0.0;
+};
+
 struct WheelContact {
   std::vector<ContactPoint> points;
+  std::vector<ContactZone> zones;  // all candidates of the search (points: the loaded ones)
   ContactPoint equivalent;
   bool two_point() const { return points.size() >= 2; }
 };
 
 struct ShiftResult {
-  double y = 0.0;            // m
-  double roll = 0.0;         // rad
-  double centre_height = 0;  // z0, m above the rail top
-  double approach = 0.0;     // mean elastic approach of the two wheels (vertical), m
-  double potential = 0.0;    // U = W (z0 + approach): the axle load on the rigid profiles, J
-  double lateral_force = 0;  // Σ of the contact normals' lateral components, N (+ left)
+  double y = 0.0;              // m
+  double roll = 0.0;           // rad
+  double centre_height = 0;    // z0, m above the rail top
+  double approach = 0.0;       // load-weighted mean vertical elastic approach, m
+  double spring_energy = 0.0;  // Σ (2/5) Kv δv^{5/2} of the loaded springs, J
+  double potential = 0.0;      // Π* = W z0 + spring_energy, J
+  double roll_moment = 0.0;    // M = ∂Π/∂φ, applied by the axle boxes (+ as φ), N m
+  bool free = true;            // the free wheelset's equilibrium (else W/2 per wheel)
+  double yaw_stiffness = 0.0;  // gravitational yaw stiffness k_ψ = d²Π*/dψ² at ψ = 0, N m/rad
+  double lateral_force = 0;    // Σ of the contact normals' lateral components, N (+ left)
   // False at a fold of the rigid kinematics: no continuous two-wheel contact exists here (the
   // contact jumps); the values are those at the jump, and the models' table leaves the row out.
   bool continuous = true;
@@ -136,8 +182,10 @@ class WheelRailPair {
 
   // Equilibrium at lateral shift y (m). `roll_guess` starts the roll search (continuation).
   // Throws vdsim::Error (naming the wheel file) when the wheel does not reach the rail.
-  ShiftResult solve(double y, double roll_guess = 0.0) const;
-  // solve() over sorted shifts, continued outwards from the one nearest 0.
+  // `free_allowed` false: W/2 per wheel without trying the free wheelset.
+  ShiftResult solve(double y, double roll_guess = 0.0, bool free_allowed = true) const;
+  // solve() over sorted shifts, continued outwards from the one nearest 0; from the first row
+  // (outwards) that is not free on, W/2 per wheel.
   std::vector<ShiftResult> sweep(const std::vector<double>& y) const;
 
   const PairSettings& settings() const { return set_; }
@@ -157,8 +205,7 @@ class WheelRailPair {
  private:
   struct Candidate;
   void candidates(double y, double phi, std::vector<Candidate>& out) const;
-  WheelContact finish(const std::vector<Candidate>& c, double d, double phi, bool mirrored,
-                      double load) const;
+  WheelContact finish(const std::vector<Candidate>& c, double d, double phi, bool mirrored) const;
 
   PairSettings set_;
   ProfileCurve wheel_, rail_;
