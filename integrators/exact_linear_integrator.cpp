@@ -87,6 +87,22 @@ const ExactLinearIntegrator::Level& ExactLinearIntegrator::level(double span, in
   if (!L.W.allFinite())
     throw Error("exact-linear: the matrix exponential over h = " + num(h) +
                 " s is not finite (the system grows too fast for this step)");
+  if (k <= kSpanLevels) {
+    // Compose the s steps x_{j+1} = Φ x_j + [P0 P1] [u_j; u̇_j] + [Q0 Q1] [u_{j+1}; u̇_{j+1}]:
+    // node i enters through Φ^{s−1−i} [P0 P1] (as a step's start) and Φ^{s−i} [Q0 Q1] (as the
+    // previous step's end). One backward sweep with the running power Φ^{s−1−j}.
+    const int s = 1 << k, w = 2 * m;
+    const auto Phi = L.W.leftCols(n);
+    const auto P = L.W.middleCols(n, w), Q = L.W.middleCols(n + w, w);
+    L.K = Matrix::Zero(n, n + w * (s + 1));
+    Matrix power = Matrix::Identity(n, n);
+    for (int j = s - 1; j >= 0; --j) {
+      L.K.middleCols(n + w * j, w).noalias() += power * P;
+      L.K.middleCols(n + w * (j + 1), w).noalias() += power * Q;
+      power = power * Phi;
+    }
+    L.K.leftCols(n) = power;  // Φ^s
+  }
   return L;
 }
 
@@ -189,10 +205,24 @@ AdvanceResult ExactLinearIntegrator::advance(double t_out, VecRef x) {
     for (int i = 0; i < steps; ++i) eval(t_ + (i + 0.5) * h, i, mu_, mud_);
   }
 
-  const Matrix& W = level(span, k).W;
+  const Level& L = level(span, k);
+  const Matrix& W = L.W;
   const int n = n_, m = m_;
-  z_.head(n) = x_;
-  for (int i = 0; i < steps; ++i) {
+  if (L.K.size() != 0) {
+    // One product over the span: [x; u_0; u̇_0; …; u_s; u̇_s] (the nodes interleaved).
+    const Eigen::Index cols = L.K.cols();
+    if (zk_.size() < cols) zk_.resize(cols);
+    zk_.head(n) = x_;
+    for (int i = 0; i <= steps; ++i) {
+      zk_.segment(n + 2 * m * i, m) = nu_.col(i);
+      zk_.segment(n + 2 * m * i + m, m) = nud_.col(i);
+    }
+    xn_.noalias() = L.K * zk_.head(cols);
+    z_.head(n) = xn_;
+  } else {
+    z_.head(n) = x_;
+  }
+  for (int i = 0; L.K.size() == 0 && i < steps; ++i) {
     z_.segment(n, m) = nu_.col(i);
     z_.segment(n + m, m) = nud_.col(i);
     z_.segment(n + 2 * m, m) = nu_.col(i + 1);

@@ -57,7 +57,14 @@ class ExactLinearIntegrator final : public Integrator {
  private:
   struct Level {
     Matrix W;  // n × (n + 4m): [Φ P0 P1 Q0 Q1]
+    // The 2^k steps composed into one product over the whole span (levels up to kSpanLevels):
+    // x(t + T) = Φ^s x + Σ_i C_i [u_i; u̇_i] over the s + 1 nodes, K = [Φ^s C_0 … C_s]
+    // (n × (n + 2m(s + 1))); empty above kSpanLevels, where the steps are taken one by one.
+    Matrix K;
   };
+  // Above this level K would outgrow the caches (n × 2m · 2^k doubles) and its one-off cost
+  // (2^k products of n × n by n × 2m) would no longer pay off over a few spans.
+  static constexpr int kSpanLevels = 6;
   const Level& level(double span, int k);
   // The local error test of `steps` steps of length h (nodes in nu_/nud_, midpoint values in
   // mu_): the estimated state error over the allowance, max over the states.
@@ -77,8 +84,9 @@ class ExactLinearIntegrator final : public Integrator {
   Vector xn_;
   Matrix absB_;  // |B|, for the error estimate
   Vector atol_;
-  Vector e_;  // scratch: largest hold error per input channel
-  Vector z_;  // [x; u0; u̇0; u1; u̇1]
+  Vector e_;   // scratch: largest hold error per input channel
+  Vector z_;   // [x; u0; u̇0; u1; u̇1]
+  Vector zk_;  // [x; u_0; u̇_0; …; u_s; u̇_s] for a level's span matrix K
   int last_level_ = 0;
   bool initialized_ = false;
   SolverStatistics stats_;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -168,12 +169,23 @@ TEST(ExactLinear, EveryLinearShippedConfigMatchesCvode) {
             << path << ": state " << ex.model->state_layout()[i].name << " at t = " << re.t[k];
     }
     // Outputs are computed from the state by the same model call, so they follow: checked
-    // relative to each output's peak (plus a floor for outputs that are identically ~0).
+    // relative to each output's peak, plus a round-off floor for outputs that are identically
+    // 0 in one run (a lateral force on a vertical-only road): the composed span product sums
+    // the same terms in another order, so such an output may carry round-off of its unit's
+    // magnitudes, ~1e-16 × the largest peak of the outputs in that unit; 1e-12 × that peak is
+    // 10⁴ ulps of room, and 100 times below rtol 1e-10 of that unit's scale.
+    std::map<std::string, double> unit_peak;
+    for (int j = 0; j < ex.model->num_outputs(); ++j)
+      for (const auto& y : rc.y) {
+        double& p = unit_peak[ex.model->output_layout()[j].unit];
+        p = std::max(p, std::abs(y[j]));
+      }
     for (int j = 0; j < ex.model->num_outputs(); ++j) {
       double peak = 0.0;
       for (const auto& y : rc.y) peak = std::max(peak, std::abs(y[j]));
+      const double floor = 1e-12 * unit_peak[ex.model->output_layout()[j].unit] + 1e-300;
       for (std::size_t k = 0; k < re.t.size(); ++k)
-        ASSERT_LE(std::abs(re.y[k][j] - rc.y[k][j]), 1e-6 * peak + 1e-300)
+        ASSERT_LE(std::abs(re.y[k][j] - rc.y[k][j]), 1e-6 * peak + floor)
             << path << ": output " << ex.model->output_layout()[j].name << " at t = " << re.t[k];
     }
   }
