@@ -51,6 +51,63 @@ TEST(ExactLinear, CubicInputIsExactAtAnyStiffness) {
   }
 }
 
+// Knot-aligned steps over a piecewise cubic (a spline's input between its knots): x' = −a x + u
+// with u(t) = t³ + 5 Σ_j (t − κ_j)³₊, knots κ_j = j/4, so the third derivative jumps by 30 at
+// every knot and u, u', u'' are continuous. On a piece u is a cubic p, and x' + a x = p has the
+// particular solution x_p = p/a − p'/a² + p''/a³ − p'''/a⁴, so piece by piece
+// x(t1) = x_p(t1) + (x(t0) − x_p(t0)) e^{−a(t1 − t0)}: the closed form chained over the knots.
+// An output interval of 1 holds four pieces: the hold test fails at 1 and 2 steps (the kinks)
+// and passes at 4 (each step one cubic, hold error 0), which the integrator takes as one
+// composed product over the interval. Exact to round-off, so the tolerance is that of the
+// cubic test above: 1e-12 relative (10⁴ ulps; the chained closed form's terms are at most
+// u/a, of the size of the result, and its 12 exponentials add a few ulps each).
+TEST(ExactLinear, KnotAlignedStepsArePiecewiseCubicExact) {
+  auto u_at = [](double t, int d) {  // d-th derivative of u; d = 3 at t: the piece right of t
+    auto term = [d](double s) {
+      if (d == 3) return s >= 0.0 ? 6.0 : 0.0;
+      if (s <= 0.0) return 0.0;
+      return d == 0 ? s * s * s : d == 1 ? 3 * s * s : 6 * s;
+    };
+    double v = term(t);
+    for (int j = 1; j < 12; ++j) v += 5.0 * term(t - 0.25 * j);
+    return v;
+  };
+  for (const double a : {3.0, 1e3}) {
+    Matrix A(1, 1), B(1, 1);
+    A << -a;
+    B << 1.0;
+    ExactLinearOptions o;
+    o.rtol = 1e-8;
+    o.atol = Vector::Constant(1, 1e-10);
+    ExactLinearIntegrator integ(
+        A, B, Vector::Zero(1),
+        [&](double t, VecRef u, VecRef ud) {
+          u[0] = u_at(t, 0);
+          ud[0] = u_at(t, 1);
+        },
+        o);
+    integ.initialize(0.0, Vector::Zero(1));
+    auto particular = [&](double t, double third) {
+      return u_at(t, 0) / a - u_at(t, 1) / (a * a) + u_at(t, 2) / (a * a * a) -
+             third / (a * a * a * a);
+    };
+    double ref = 0.0;
+    Vector x(1);
+    for (int k = 1; k <= 3; ++k) {
+      for (int j = 0; j < 4; ++j) {
+        const double t0 = (k - 1) + 0.25 * j, t1 = t0 + 0.25;
+        const double third = u_at(t0, 3);  // of the piece [t0, t1]
+        ref = particular(t1, third) + (ref - particular(t0, third)) * std::exp(-a * 0.25);
+      }
+      integ.advance(static_cast<double>(k), x);
+      EXPECT_TRUE(test::close(x[0], ref, 1e-12, 1e-15 * std::abs(ref)))
+          << "a = " << a << ", t = " << k;
+    }
+    // Levels 0 and 1 fail the hold test, level 2 passes: 4 steps per output interval.
+    EXPECT_EQ(integ.statistics().steps, 12);
+  }
+}
+
 // An undamped oscillator x'' + ω0² x = ω0² u driven by u = sin ωt from rest, with the constant
 // term c = [0, g] as well: closed form (ω ≠ ω0)
 //   x = g/ω0² (1 − cos ω0 t) + ω0²/(ω0² − ω²) (sin ωt − (ω/ω0) sin ω0 t).
