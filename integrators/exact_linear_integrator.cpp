@@ -55,16 +55,18 @@ ExactLinearIntegrator::ExactLinearIntegrator(Matrix A, Matrix B, Vector c, Input
 }
 
 const ExactLinearIntegrator::Level& ExactLinearIntegrator::level(double span, int k) {
-  // One set of levels per distinct span; spans that differ by round-off (t_start + k·dt minus
-  // its predecessor) share it: a relative difference of 1e-12 in h moves the state by
-  // ~1e-12·|x'|·h, far below any tolerance in use.
-  auto it = levels_.lower_bound(span * (1.0 - 1e-12));
-  if (it == levels_.end() || it->first > span * (1.0 + 1e-12))
+  // One set of levels per distinct span; spans that differ by the round-off of the output
+  // times (t_start + k·dt minus its predecessor, each rounded to an ulp of t) share it. That
+  // round-off grows with t (≈ 2e-14 s at t = 60 s, 1e-12 of a 0.01 s span), so the match is
+  // absolute, 64 ulps of the larger end time: using the shared h moves the state by about
+  // |x'|·δh, as little as the rounding of t itself does.
+  const double tol = 64.0 * 2.2e-16 * std::max({std::abs(t_), std::abs(t_ + span), 1.0});
+  auto it = levels_.lower_bound(span - tol);
+  if (it == levels_.end() || it->first > span + tol)
     it = levels_.emplace(span, std::vector<Level>{}).first;
   std::vector<Level>& list = it->second;
   if (static_cast<int>(list.size()) <= k) list.resize(static_cast<std::size_t>(k) + 1);
-  Level& L = list[static_cast<std::size_t>(k)];
-  if (L.W.size() != 0) return L;
+  if (list[static_cast<std::size_t>(k)].W.size() != 0) return list[static_cast<std::size_t>(k)];
 
   const double h = it->first / std::ldexp(1.0, k);
   const int n = n_, m = m_, N = n_ + 4 * m_;
@@ -73,7 +75,26 @@ const ExactLinearIntegrator::Level& ExactLinearIntegrator::level(double span, in
   M.block(0, n, n, m) = B_;
   for (int j = 0; j < 3; ++j)  // w_j' = w_{j+1}
     M.block(n + j * m, n + (j + 1) * m, m, m).setIdentity();
-  const Matrix E = (M * h).exp();
+  // e^{M·2h} = (e^{Mh})²: a finer level gives this one by one squaring (the last step of
+  // scaling and squaring). Levels are first asked for coarse to fine (the road fades in), so
+  // the first request computes the Padé exponential at level kSpanLevels (or k, if finer) and
+  // squares it up to k, leaving the E of every level between for later requests.
+  if (!(list.size() > static_cast<std::size_t>(k) + 1 &&
+        list[static_cast<std::size_t>(k) + 1].E.size() != 0)) {
+    const int top = std::max(k, kSpanLevels);
+    if (static_cast<int>(list.size()) <= top) list.resize(static_cast<std::size_t>(top) + 1);
+    list[static_cast<std::size_t>(top)].E = (M * (it->first / std::ldexp(1.0, top))).exp();
+    for (int j = top - 1; j > k; --j) {
+      const Matrix& Ef = list[static_cast<std::size_t>(j) + 1].E;
+      list[static_cast<std::size_t>(j)].E.noalias() = Ef * Ef;
+    }
+  }
+  Level& L = list[static_cast<std::size_t>(k)];
+  if (L.E.size() == 0) {
+    const Matrix& Ef = list[static_cast<std::size_t>(k) + 1].E;
+    L.E.noalias() = Ef * Ef;
+  }
+  const Matrix& E = L.E;
   const Matrix G0 = E.block(0, n, n, m), G1 = E.block(0, n + m, n, m),
                G2 = E.block(0, n + 2 * m, n, m), G3 = E.block(0, n + 3 * m, n, m);
   // Hermite: w2 = 6(u1 − u0)/h² − (4u̇0 + 2u̇1)/h, w3 = 12(u0 − u1)/h³ + 6(u̇0 + u̇1)/h².

@@ -56,6 +56,7 @@ class ExactLinearIntegrator final : public Integrator {
 
  private:
   struct Level {
+    Matrix E;  // e^{Mh} of the augmented system (the next coarser level is its square)
     Matrix W;  // n × (n + 4m): [Φ P0 P1 Q0 Q1]
     // The 2^k steps composed into one product over the whole span (levels up to kSpanLevels):
     // x(t + T) = Φ^s x + Σ_i C_i [u_i; u̇_i] over the s + 1 nodes, K = [Φ^s C_0 … C_s]
