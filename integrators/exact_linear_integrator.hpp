@@ -20,7 +20,9 @@
 // state i (max norm, the span's largest e_c). The last level that passed is tried first; when
 // the test passes with 32-fold margin the next span tries one level coarser. The matrices of
 // each level are computed once per distinct span (a few distinct spans occur: the output
-// interval and the last, shorter one).
+// interval and the last, shorter one): e^{Mh} once by Padé at level 6 (or the level asked, if
+// finer) and squared for each coarser level; for levels up to 6 the 2^k steps are composed
+// into one product over the span's nodes (Level::K), so a span costs one matrix–vector product.
 //
 // No events: a system with switching surfaces is not linear, and is refused by the caller.
 #pragma once
