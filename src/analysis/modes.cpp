@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 
 namespace vdsim {
 
@@ -117,6 +118,10 @@ ModeSweep sweep_modes(const ModelAtSpeed& make, const std::vector<double>& speed
   ModeSweep sw;
   sw.speeds = speeds;
   for (std::size_t k = 0; k < speeds.size(); ++k) {
+    if (interrupt_requested()) {  // the speeds done so far are the result
+      sw.speeds.resize(k);
+      break;
+    }
     std::vector<Mode> m = modes_at(make, speeds[k]);
     if (k > 0) m = match(sw.modes.back(), std::move(m));
     sw.modes.push_back(std::move(m));
@@ -170,6 +175,7 @@ std::vector<DampingCrossing> damping_crossings(const ModelAtSpeed& make, const M
 double linear_critical_speed(const ModelAtSpeed& make, double from, double to, int steps,
                              double rel_tol) {
   auto max_re = [&](double v) {
+    throw_if_interrupted("looking for the linear critical speed");
     double mx = -INFINITY;
     for (const auto& m : modes_at(make, v)) mx = std::max(mx, m.eigenvalue.real());
     return mx;
@@ -195,6 +201,7 @@ double linear_critical_speed(const ModelAtSpeed& make, double from, double to, i
 double instability_onset_below(const ModelAtSpeed& make, double from, double to, int steps,
                                double rel_tol) {
   auto max_re = [&](double v) {
+    throw_if_interrupted("looking for the linear critical speed");
     double mx = -INFINITY;
     for (const auto& m : modes_at(make, v)) mx = std::max(mx, m.eigenvalue.real());
     return mx;

@@ -42,6 +42,7 @@ struct ModeSweep {
   std::vector<std::vector<Mode>> modes;
 };
 
+// Stops at an interrupt (core/interrupt.hpp): `speeds` then holds the speeds done so far.
 ModeSweep sweep_modes(const ModelAtSpeed& make, const std::vector<double>& speeds);
 
 struct DampingCrossing {

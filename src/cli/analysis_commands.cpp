@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/units.hpp"
 #include "io/run_config.hpp"
 #include "io/spectrum_spec.hpp"
@@ -59,6 +60,7 @@ Linearisation linearise_config(const io::RunConfig& rc) {
 }
 
 int run_modes(const Common& c, const std::string& speeds) {
+  check_outputs(c.csv, c.h5, c.force);
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Range r = parse_range(speeds, "m/s", "--speeds");
   const auto t0 = std::chrono::steady_clock::now();
@@ -70,6 +72,11 @@ int run_modes(const Common& c, const std::string& speeds) {
   const std::string provenance = "config " + c.config + ", model " + rc.model->type_name();
   modes.notes.push_back(provenance);
   cross.notes.push_back(provenance);
+  const bool interrupted = sweep.speeds.size() < r.values.size();
+  if (interrupted)
+    for (ResultTable* t : {&modes, &cross})
+      t->notes.push_back(fmt::format("interrupted by the user: partial results, {} of {} speeds",
+                                     sweep.speeds.size(), r.values.size()));
   add_display_speed(modes, r);
   add_display_speed(cross, r);
   print_table(stdout, modes);
@@ -78,6 +85,10 @@ int run_modes(const Common& c, const std::string& speeds) {
   fmt::print("\n{} speeds, {} modes each, {} damping crossings; {:.3f} s\n", r.values.size(),
              sweep.modes.empty() ? 0 : sweep.modes[0].size(), crossings.size(), wall);
   write_outputs({modes, cross}, {"modes", "crossings"}, c.csv, c.h5, c.force);
+  if (interrupted) {
+    fmt::print(stderr, "vdsim modes: interrupted; the partial results are marked so\n");
+    return 130;
+  }
   return 0;
 }
 
@@ -87,9 +98,11 @@ int run_critical_speed(const Common& c, const std::string& speeds, bool linear) 
                        "critical-speed gives the linear critical speed from the eigenvalues: "
                        "add --linear; for the nonlinear critical speed run `vdsim hunting "
                        "CONFIG --mode bisection --speeds FROM:TO` (or --mode bifurcation)"}});
+  check_outputs(c.csv, c.h5, c.force);
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Range r = parse_range(speeds, "m/s", "--speeds", 200);
   const ModeSweep sweep = sweep_modes(rc.model_at_speed, r.values);
+  throw_if_interrupted("sweeping the modes over the speeds");
   const auto crossings = damping_crossings(rc.model_at_speed, sweep, 1e-7);
   const double vc = linear_critical_speed(rc.model_at_speed, r.values.front(), r.values.back(),
                                           static_cast<int>(r.values.size()) - 1, 1e-7);
@@ -199,6 +212,7 @@ int run_frf(const Common& c, const std::string& input, const std::vector<std::st
     throw InputError({{"command line", 0, 0, "--phase",
                        "'" + phase_text + "': " + e.what() + " (an angle, e.g. \"-90 deg\")"}});
   }
+  check_outputs(c.csv, c.h5, c.force);
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Linearisation lin = linearise_config(rc);
   std::vector<double> f;
@@ -210,6 +224,22 @@ int run_frf(const Common& c, const std::string& input, const std::vector<std::st
   }
   std::vector<std::string> chans = outputs;
   if (chans.empty()) chans = rc.model->state_layout().names();
+  // Names are command-line input: a wrong one is exit 2, checked before any work.
+  try {
+    for (const auto& src : sources) excitation_vector(rc.model->input_layout(), src, 1.0, rc.speed);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError({{"command line", 0, 0, "--input", e.what()}});
+  }
+  try {
+    for (const auto& n : chans) find_channel(*rc.model, n);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError({{"command line", 0, 0, "--outputs", e.what()}});
+  }
+  check_outputs(c.csv, c.h5, c.force);
   ResultTable t = sources.size() == 2
                       ? phased_frf_table(*rc.model, lin, sources, phase,
                                          phase_text.empty() ? "0" : phase_text, chans, f)
@@ -226,6 +256,7 @@ int run_response(const Common& c, bool sinusoid, bool random, const std::string&
                  std::vector<std::string> outputs, int points) {
   if (sinusoid == random)
     throw InputError({{"command line", 0, 0, "--sinusoid/--random", "choose exactly one"}});
+  check_outputs(c.csv, c.h5, c.force);
   const io::RunConfig rc = io::load_run_config(c.config, c.overrides);
   const Model& m = *rc.model;
   const Linearisation lin = linearise_config(rc);

@@ -8,6 +8,7 @@
 #include "cli/commands.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/units.hpp"
 #include "io/run_config.hpp"
 #include "studies/hunting.hpp"
@@ -24,6 +25,7 @@ struct Options {
 };
 
 int run_hunting(const Options& o) {
+  check_outputs(o.csv, o.h5, o.force);
   const io::RunConfig rc = io::load_run_config(o.config, o.overrides);
   const Range r = parse_range(o.speeds, "m/s", "--speeds", 20);
   HuntingSettings s;
@@ -45,9 +47,21 @@ int run_hunting(const Options& o) {
   }
   const double vlin =
       linear_critical_speed(rc.model_at_speed, r.values.front(), r.values.back(), 200, 1e-6);
+  // Speeds are shown in the unit --speeds was given in (m/s when none), to 6 digits.
+  const std::string unit = r.unit.empty() ? "m/s" : r.unit;
+  const double factor = r.unit.empty() ? 1.0 : r.display_factor;
   auto speed_text = [&](double v) {
-    if (r.unit.empty() || r.display_factor == 1.0) return fmt::format("{:.6g} m/s", v);
-    return fmt::format("{:.6g} {} ({:.6g} m/s)", v / r.display_factor, r.unit, v);
+    if (unit == "m/s") return fmt::format("{:.6g} m/s", v);
+    return fmt::format("{:.6g} {} ({:.6g} m/s)", v / factor, unit, v);
+  };
+  // A table's speed columns in that unit.
+  auto in_user_unit = [&](ResultTable& t) {
+    for (std::size_t j = 0; j < t.units.size(); ++j) {
+      if (t.units[j] != "m/s") continue;
+      t.units[j] = unit;
+      for (auto& row : t.rows)
+        if (j < row.size()) row[j] /= factor;
+    }
   };
   fmt::print("{}: {}; disturbance: {}\n", o.config, m.type_name(),
              "initial state from the config or --disturbance");
@@ -73,6 +87,8 @@ int run_hunting(const Options& o) {
   if (o.mode == "bisection") {
     const NonlinearCriticalSpeed nc =
         nonlinear_critical_speed(rc.model_at_speed, r.values.front(), r.values.back(), s, 1e-3);
+    if (nc.interrupted)
+      fmt::print(stderr, "vdsim hunting: interrupted; the bracket reached so far is below\n");
     fmt::print(
         "nonlinear critical speed (a limit cycle grown at {} survives down to): {}\n"
         "  (bracket {} … {}; limit-cycle amplitude at the top {:.4g}; {} runs)\n",
@@ -84,6 +100,10 @@ int run_hunting(const Options& o) {
                  "limit_cycle_amplitude"};
     t.units = {"m/s", "m/s", "m/s", ""};
     t.rows = {{nc.speed, nc.bracket_low, vref, nc.limit_cycle_amplitude}};
+    if (nc.interrupted)
+      t.notes.push_back("interrupted by the user after " + std::to_string(nc.runs) +
+                        " runs: partial result, the bracket reached so far");
+    in_user_unit(t);
     tables.push_back(t);
     names.push_back("bisection");
   } else {
@@ -103,7 +123,11 @@ int run_hunting(const Options& o) {
     }
     ResultTable t =
         hunting_table(points, run.channels, o.mode + " (limit-cycle amplitude vs speed)", units);
-    t.notes.push_back(fmt::format("linear critical speed {} m/s", vref));
+    t.notes.push_back("linear critical speed " + speed_text(vref));
+    if (points.size() < speeds.size())
+      t.notes.push_back(fmt::format(
+          "interrupted by the user: partial results, {} of {} speeds", points.size(), speeds.size()));
+    in_user_unit(t);
     print_table(stdout, t);
     double lowest = INFINITY;
     for (const auto& p : points)
@@ -120,12 +144,18 @@ int run_hunting(const Options& o) {
     summary.units = {"m/s", "m/s", ""};
     summary.rows = {{vref, lowest, onset.rfind("subcritical", 0) == 0 ? 1.0 : 0.0}};
     summary.notes.push_back(onset);
+    in_user_unit(summary);
     tables = {t, summary};
     names = {o.mode, "onset"};
   }
-  fmt::print("{:.2f} s\n",
+  fmt::print("study wall time: {:.2f} s\n",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   write_outputs(tables, names, o.csv, o.h5, o.force);
+  if (interrupt_requested()) {
+    fmt::print(stderr, "vdsim hunting: interrupted; the partial results above{} are marked so\n",
+               o.csv.empty() && o.h5.empty() ? "" : " (and in the output files)");
+    return 130;
+  }
   return 0;
 }
 

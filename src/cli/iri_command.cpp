@@ -92,6 +92,7 @@ std::string num(double v) {
 }
 
 int run_iri(const IriCommandOptions& o) {
+  check_outputs(o.csv, "", o.force);
   const double segment = length_option(o.segment, "--segment");
   const double new_dx = o.dx.empty() ? 0.0 : length_option(o.dx, "--dx");
   const io::ProfileTable t = read_table(o);

@@ -3,9 +3,12 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
+#include "core/layout.hpp"
 #include "core/version.hpp"
 
 namespace vdsim::cli {
@@ -37,6 +40,21 @@ int main(int argc, char** argv) {
   vdsim::cli::add_analysis_commands(app, commands);
   vdsim::cli::add_reproduce_command(app, commands);
   vdsim::cli::add_hunting_command(app, commands);
+  // A first argument that is neither an option nor a command is named as such (CLI11 would say
+  // only that a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-' && !commands.count(argv[1])) {
+    std::vector<std::string> names;
+    for (const auto& [name, command] : commands) names.push_back(name);
+    std::string msg = std::string("vdsim: error: unknown command '") + argv[1] + "'";
+    const std::string near = vdsim::closest_match(argv[1], names);
+    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+    msg += "; the commands are:";
+    for (const auto& n : names) msg += " " + n;
+    std::cerr << msg << "\nRun with --help for more information.\n";
+    return 2;
+  }
+  // Ctrl-C / SIGTERM set a flag that every long operation polls (core/interrupt.hpp).
+  vdsim::InterruptHandler interrupt_handler;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

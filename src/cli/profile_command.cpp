@@ -14,10 +14,12 @@
 #include "cli/commands.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/units.hpp"
 #include "core/version.hpp"
 #include "excitation/fft.hpp"
 #include "excitation/generate.hpp"
+#include "io/output_files.hpp"
 #include "io/profile_files.hpp"
 #include "io/profile_reader.hpp"
 #include "io/profile_spec.hpp"
@@ -42,13 +44,16 @@ struct InspectOptions {
 
 int run_generate(const GenerateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const io::GenerateSpec g = io::load_generate_spec(o.spec, o.overrides);
-  const auto t1 = std::chrono::steady_clock::now();
+  // Cheap checks first: the arguments and the output, before the (possibly long) generation.
   try {
     convert("1 " + o.unit, "m");  // the channel unit must be a length
   } catch (const UnitError& e) {
     throw InputError({{"command line", 0, 0, "--unit", e.what()}});
   }
+  check_output_path(o.output, io::is_hdf5_path(o.output) ? OutputKind::hdf5 : OutputKind::csv,
+                    o.force, "-o");
+  const io::GenerateSpec g = io::load_generate_spec(o.spec, o.overrides);
+  const auto t1 = std::chrono::steady_clock::now();
   const std::size_t n = static_cast<std::size_t>(std::floor(g.length / g.dx + 1e-9)) + 1;
   io::ProfileTable t;
   t.names.push_back("distance");
@@ -68,17 +73,21 @@ int run_generate(const GenerateOptions& o) {
       t.columns.push_back(grid->values());
     } else {
       std::vector<double> v(n);
-      for (std::size_t m = 0; m < n; ++m) v[m] = p.at(t.columns[0][m]).value;
+      for (std::size_t m = 0; m < n; ++m) {
+        if (m % 65536 == 0) throw_if_interrupted("evaluating the profile (nothing was written)");
+        v[m] = p.at(t.columns[0][m]).value;
+      }
       t.columns.push_back(std::move(v));
     }
     comments.push_back(g.channels[c] + ": " + p.describe());
   }
-  const auto dir = std::filesystem::path(o.output).parent_path();
-  if (!dir.empty()) std::filesystem::create_directories(dir);
-  if (io::is_hdf5_path(o.output))
-    io::write_profile_hdf5(o.output, t, comments, o.force);
-  else
-    io::write_profile_csv(o.output, t, comments, o.force);
+  throw_if_interrupted("generating the profile (nothing was written)");
+  write_atomically(o.output, [&](const std::string& part) {
+    if (io::is_hdf5_path(o.output))
+      io::write_profile_hdf5(part, t, comments, true);
+    else
+      io::write_profile_csv(part, t, comments, true);
+  });
   const auto t2 = std::chrono::steady_clock::now();
   fmt::print("vdsim profile generate: {} channel(s) × {} samples, {:.6g} … {:.6g} m at {:.6g} m\n",
              g.channels.size(), n, g.from, t.columns[0].back(), g.dx);
@@ -119,6 +128,7 @@ std::pair<double, double> parse_band(const std::string& text) {
 }
 
 int run_inspect(const InspectOptions& o) {
+  check_outputs(o.csv, o.h5, o.force);
   const io::ProfileTable t = io::is_hdf5_path(o.file) ? io::read_profile_hdf5(o.file, o.dataset)
                                                       : io::read_profile_csv(o.file);
   const std::vector<double>& s = t.columns[0];

@@ -31,6 +31,7 @@ void add_reproduce_command(CLI::App& app, std::map<std::string, Command>& comman
   sub->add_option("-o,--output", o->h5, "write every table to an HDF5 file (a group per table)");
   sub->add_flag("-f,--force", o->force, "overwrite existing output files");
   commands["reproduce"] = [o] {
+    check_outputs(o->csv, o->h5, o->force);
     const io::ProgramRun run = io::run_program_config(o->config, o->overrides);
     fmt::print("{}: {} ({})\n\n", o->config, run.program,
                run.variant == "as_run" ? "as the original program ran" : "intended model");

@@ -171,7 +171,17 @@ int run_ride(const RideOptions& o) {
           {{"command line", 0, 0, "--static-load", "only the dlc index takes a static load"}});
     spec.static_load = quantity_option(o.static_load, "N", "--static-load", "\"60 kN\"");
   }
-  const RunFile rf = read_run_file(o.file);
+  RunFile rf;
+  try {
+    rf = read_run_file(o.file);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    // Not a run file (or a damaged one): the argument is at fault, exit 2.
+    throw InputError({{o.file, 0, 0, "",
+                       std::string(e.what()) + "; `vdsim ride` reads a run file that `vdsim run` "
+                                               "wrote"}});
+  }
   const std::vector<double> t(rf.time.data(), rf.time.data() + rf.time.size());
   std::vector<ride::IndexResult> results;
   for (const auto& ch : o.channels) {

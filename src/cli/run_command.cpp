@@ -1,7 +1,8 @@
 // vdsim run CONFIG [-o out.h5] [--set key=value ...]
 #include <fmt/core.h>
 
-#include <csignal>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -9,20 +10,17 @@
 #include "cli/progress.hpp"
 #include "cli/ride_output.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/version.hpp"
 #include "io/csv_recorder.hpp"
 #include "io/hdf5_recorder.hpp"
+#include "io/output_files.hpp"
 #include "io/run_config.hpp"
 #include "sim/simulation.hpp"
 
 namespace vdsim::cli {
 
 namespace {
-
-std::atomic<bool> g_interrupt{false};
-extern "C" void on_signal(int) {
-  g_interrupt.store(true);
-}
 
 struct RunOptions {
   std::string config;
@@ -35,30 +33,90 @@ struct RunOptions {
   bool no_progress = false;
 };
 
+// Every name in `channels` is a state, output or input of the model (InputError naming the
+// option, with the closest name), so a bad --channels is refused before any file is touched.
+void check_channels(const Model& m, const std::vector<std::string>& channels,
+                    const std::string& option) {
+  std::vector<std::string> all = m.state_layout().names();
+  for (const auto& n : m.output_layout().names()) all.push_back(n);
+  for (const auto& n : m.input_layout().names()) all.push_back(n);
+  std::vector<Diagnostic> bad;
+  for (const auto& c : channels) {
+    if (std::find(all.begin(), all.end(), c) != all.end()) continue;
+    std::string msg = "no channel '" + c + "' in the " + m.type_name() + " model";
+    const std::string near = closest_match(c, all);
+    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+    msg += "; `vdsim models " + m.type_name() + "` lists its states and outputs";
+    bad.push_back({"command line", 0, 0, option, msg});
+  }
+  if (!bad.empty()) throw InputError(std::move(bad));
+}
+
+// Bytes a run file of `samples` rows will take at most (uncompressed doubles: time, distance,
+// states, outputs, inputs); deflate usually saves half or more.
+double run_file_bytes(const Model& m, double samples) {
+  const double columns =
+      2.0 + static_cast<double>(m.num_states() + m.num_outputs() + m.num_inputs());
+  return samples * columns * 8.0;
+}
+
 int run(const RunOptions& o) {
   io::RunConfig rc = io::load_run_config(o.config, o.overrides);
   const std::string out = o.output.empty() ? rc.output.file : o.output;
   std::string csv = o.csv.empty() ? rc.output.csv_file : o.csv;
+  if (!o.channels.empty() && csv.empty())
+    throw InputError({{"command line", 0, 0, "--channels",
+                       "--channels chooses the columns of the CSV file, but no CSV is written; "
+                       "add --csv FILE (or output.csv.file in the config)"}});
   std::vector<std::string> channels = o.channels.empty() ? rc.output.csv_channels : o.channels;
-  if (!out.empty()) {
-    const auto dir = std::filesystem::path(out).parent_path();
-    if (!dir.empty()) std::filesystem::create_directories(dir);
+  // Everything is checked before any file is created or truncated.
+  check_channels(*rc.model, o.channels, "--channels");
+  check_output_path(out, OutputKind::hdf5, o.force, o.output.empty() ? "output.file" : "-o");
+  if (!csv.empty()) {
+    check_output_path(csv, OutputKind::csv, o.force, o.csv.empty() ? "output.csv.file" : "--csv");
+    check_distinct_outputs(out, "-o", csv, "--csv");
   }
+  const double samples = std::ceil((rc.settings.t_end - rc.settings.t_start) /
+                                   rc.settings.output_interval) + 1.0;
+  if (const std::int64_t free = free_bytes_for(out); free >= 0) {
+    const double need = run_file_bytes(*rc.model, samples);
+    if (need > static_cast<double>(free))
+      fmt::print(stderr,
+                 "vdsim: warning: the run file may need up to {:.3g} GB ({:.3g} samples × {} "
+                 "channels, uncompressed) and {:.3g} GB are free where it goes; the run will "
+                 "fail when the disk is full (what it wrote is kept)\n",
+                 need / 1e9, samples,
+                 rc.model->num_states() + rc.model->num_outputs() + rc.model->num_inputs(),
+                 static_cast<double>(free) / 1e9);
+  }
+  make_parent_directories(out);
+  if (!csv.empty()) make_parent_directories(csv);
 
-  Hdf5Recorder h5(out, {.overwrite = o.force});
+  // Ride indices need every sample of their channels: a recorder that keeps just those. They
+  // are stored in the run file before it is renamed into place (inside the .part protection).
+  std::unique_ptr<RideRecorder> ride_rec;
+  if (!rc.ride_indices.empty()) ride_rec = std::make_unique<RideRecorder>(rc.ride_indices);
+  std::vector<ride::IndexResult> ride_results;
+  std::string ride_store_error;
+  Hdf5RecorderOptions h5_options{.overwrite = o.force};
+  if (ride_rec)
+    h5_options.before_rename = [&](const std::string& part) {
+      ride_results = ride_rec->compute();
+      try {
+        write_ride_indices(part, to_stored(ride_results));
+      } catch (const Error& e) {
+        ride_store_error = e.what();
+      }
+    };
+  Hdf5Recorder h5(out, h5_options);
   std::unique_ptr<CsvRecorder> csv_rec;
   RecorderFanout recorders;
+  if (ride_rec) recorders.add(*ride_rec);  // first: it has every sample when h5 finishes
   recorders.add(h5);
   if (!csv.empty()) {
     csv_rec =
         std::make_unique<CsvRecorder>(csv, channels, CsvRecorderOptions{.overwrite = o.force});
     recorders.add(*csv_rec);
-  }
-  // Ride indices need every sample of their channels: a recorder that keeps just those.
-  std::unique_ptr<RideRecorder> ride_rec;
-  if (!rc.ride_indices.empty()) {
-    ride_rec = std::make_unique<RideRecorder>(rc.ride_indices);
-    recorders.add(*ride_rec);
   }
 
   RunDescription d;
@@ -67,15 +125,11 @@ int run(const RunOptions& o) {
   d.version = vdsim::version;
   d.attributes = rc.attributes;
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   ProgressBar bar(!o.no_progress && !o.quiet && stderr_is_terminal());
   const RunSummary s =
-      simulate(*rc.model, *rc.excitation, rc.initial_state, rc.settings, recorders, d, &g_interrupt,
+      simulate(*rc.model, *rc.excitation, rc.initial_state, rc.settings, recorders, d, &interrupt_flag(),
                [&](double t, double a, double b) { bar.update(t, a, b); });
   bar.done();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
 
   const double simulated = s.t_reached - s.t_start;
   if (!o.quiet || s.status != RunStatus::completed) {
@@ -96,16 +150,12 @@ int run(const RunOptions& o) {
     fmt::print(f, "  output       {}{}\n", out, csv.empty() ? "" : " and " + csv);
   }
   if (ride_rec) {
-    // Computed from what was recorded, whatever the status; stored in the (closed) run file.
-    const auto results = ride_rec->compute();
+    // Computed from what was recorded, whatever the status, when the run file was finished.
     if (!o.quiet || s.status != RunStatus::completed)
-      print_ride_indices(s.status == RunStatus::completed ? stdout : stderr, stderr, results);
-    try {
-      write_ride_indices(out, to_stored(results));
-    } catch (const Error& e) {
+      print_ride_indices(s.status == RunStatus::completed ? stdout : stderr, stderr, ride_results);
+    if (!ride_store_error.empty())
       fmt::print(stderr, "vdsim: warning: the ride indices could not be stored in {}: {}\n", out,
-                 e.what());
-    }
+                 ride_store_error);
   }
   if (s.status == RunStatus::interrupted) return 130;
   if (s.status == RunStatus::stopped) return 3;
@@ -115,6 +165,10 @@ int run(const RunOptions& o) {
 }  // namespace
 
 int report_error(const std::exception& e) {
+  if (dynamic_cast<const Interrupted*>(&e)) {
+    std::cerr << "vdsim: " << e.what() << "\n";
+    return 130;
+  }
   if (const auto* ie = dynamic_cast<const InputError*>(&e)) {
     std::cerr << "vdsim: error: " << ie->what() << "\n";
     return 2;

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/units.hpp"
+#include "io/output_files.hpp"
 #include "io/table_writer.hpp"
 
 namespace vdsim::cli {
@@ -85,14 +86,21 @@ void print_table(std::FILE* out, const ResultTable& t, std::size_t max_rows) {
     fmt::print(out, "  … {} more rows (see --csv)\n", t.rows.size() - max_rows);
 }
 
+void check_outputs(const std::string& csv, const std::string& h5, bool force) {
+  if (!csv.empty()) check_output_path(csv, OutputKind::csv, force, "--csv");
+  if (!h5.empty()) check_output_path(h5, OutputKind::hdf5, force, "-o");
+  check_distinct_outputs(csv, "--csv", h5, "-o");
+}
+
 void write_outputs(const std::vector<ResultTable>& tables, const std::vector<std::string>& names,
                    const std::string& csv, const std::string& h5, bool force) {
-  if (!csv.empty()) {
-    if (!force && std::filesystem::exists(csv))
-      throw Error("output file '" + csv + "' exists; use --force to replace it");
-    write_tables_csv(csv, tables);
-  }
-  if (!h5.empty()) write_tables_h5(h5, tables, names, force);
+  check_outputs(csv, h5, force);
+  if (!csv.empty())
+    write_atomically(csv, [&](const std::string& part) { write_tables_csv(part, tables); });
+  if (!h5.empty())
+    write_atomically(h5, [&](const std::string& part) {
+      write_tables_h5(part, tables, names, /*overwrite=*/true);
+    });
 }
 
 }  // namespace vdsim::cli

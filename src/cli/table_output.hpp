@@ -25,7 +25,11 @@ Range parse_range(const std::string& text, const std::string& si_unit, const std
 // Prints a table as aligned columns (at most max_rows rows, then "… N more").
 void print_table(std::FILE* out, const ResultTable& t, std::size_t max_rows = 1000);
 
-// Writes --csv and -o outputs if requested.
+// Checks --csv and -o before any work (io/output_files.hpp: not there unless `force`, the right
+// kind of name, a writable directory, not the same file). Throws InputError.
+void check_outputs(const std::string& csv, const std::string& h5, bool force);
+
+// Writes --csv and -o outputs if requested, each under "<name>.part" renamed when complete.
 void write_outputs(const std::vector<ResultTable>& tables, const std::vector<std::string>& names,
                    const std::string& csv, const std::string& h5, bool force);
 

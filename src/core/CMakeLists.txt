@@ -1,3 +1,3 @@
-add_library(vdsim_core errors.cpp layout.cpp model.cpp units.cpp parameter_checks.cpp)
+add_library(vdsim_core errors.cpp interrupt.cpp layout.cpp model.cpp units.cpp parameter_checks.cpp)
 target_include_directories(vdsim_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR})
 target_link_libraries(vdsim_core PUBLIC Eigen3::Eigen)

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -313,7 +315,12 @@ void apply_override(YAML::Node root, const std::string& item, ConfigContext& ctx
       ctx.mark_override(walked);
       return;
     }
-    if (!std::as_const(node)[key]) node[key] = YAML::Node(YAML::NodeType::Map);
+    if (!std::as_const(node)[key]) {
+      // A mapping the override creates: a problem with it (e.g. an unknown key) is the
+      // override's, not the config file's.
+      node[key] = YAML::Node(YAML::NodeType::Map);
+      ctx.mark_override(walked);
+    }
     // reset(), not operator=: assigning one Node to another rewrites the node it refers to.
     node.reset(node[key]);
   }
@@ -321,7 +328,75 @@ void apply_override(YAML::Node root, const std::string& item, ConfigContext& ctx
 
 }  // namespace
 
+namespace {
+
+// YAML indents with spaces only; yaml-cpp's message for a tab is about something else (or it
+// misreads the structure), so a tab in the indentation is named first.
+void check_no_tab_indentation(const std::string& text, const std::string& name) {
+  std::vector<Diagnostic> problems;
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++line) {
+    const std::size_t end = std::min(text.find('\n', i), text.size());
+    for (std::size_t k = i; k < end && (text[k] == ' ' || text[k] == '\t'); ++k) {
+      if (text[k] == '\t') {
+        if (problems.size() < 5)
+          problems.push_back({name, line, static_cast<int>(k - i) + 1, "",
+                              "a tab in the indentation; YAML indents with spaces only"});
+        break;
+      }
+    }
+    i = end + 1;
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
+// The first quote (" or ') opened on a line and not closed on it, before `before_line`
+// (0-based): yaml-cpp reports an unterminated quote where it gives up, often lines later.
+std::optional<std::pair<int, int>> unclosed_quote(const std::string& text, int before_line) {
+  int line = 0;
+  for (std::size_t i = 0; i < text.size() && line <= before_line; ++line) {
+    const std::size_t end = std::min(text.find('\n', i), text.size());
+    char open = 0;
+    std::size_t at = 0;
+    for (std::size_t k = i; k < end; ++k) {
+      const char c = text[k];
+      if (!open) {
+        if (c == '#' && (k == i || text[k - 1] == ' ' || text[k - 1] == '\t')) break;
+        // A quote starts a scalar only after indentation, ':', '-', ',', '[' or '{'.
+        if (c == '"' || c == '\'') {
+          std::size_t p = k;
+          while (p > i && text[p - 1] == ' ') --p;
+          if (p == i || std::string(":-,[{").find(text[p - 1]) != std::string::npos) {
+            open = c;
+            at = k;
+          }
+        }
+      } else if (open == '"' && c == '\\') {
+        ++k;
+      } else if (c == open) {
+        if (open == '\'' && k + 1 < end && text[k + 1] == '\'') {
+          ++k;  // '' inside single quotes
+        } else {
+          open = 0;
+        }
+      }
+    }
+    if (open) return std::pair{line + 1, static_cast<int>(at - i) + 1};
+    i = end + 1;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 YAML::Node load_yaml(const std::string& text, const std::string& name) {
+  check_no_tab_indentation(text, name);
+  // yaml-cpp takes an unclosed quote as a scalar running over the following lines and reports
+  // (if at all) where that breaks, lines later; vdsim configs keep quoted values on one line.
+  if (const auto q = unclosed_quote(text, std::numeric_limits<int>::max()))
+    throw InputError({{name, q->first, q->second, "",
+                       "not valid YAML here: this quote is not closed on its line (a quoted "
+                       "value must end on the line it starts)"}});
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -331,6 +406,10 @@ YAML::Node load_yaml(const std::string& text, const std::string& name) {
                        "not valid YAML: nested more than " + std::to_string(e.depth() - 1) +
                            " levels deep (yaml-cpp's limit); a config needs a handful"}});
   } catch (const YAML::ParserException& e) {
+    if (const auto q = unclosed_quote(text, e.mark.line))
+      throw InputError({{name, q->first, q->second, "",
+                         "not valid YAML: this quote is not closed on its line (yaml-cpp gave up "
+                         "at line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")"}});
     throw InputError({{name, e.mark.line + 1, e.mark.column + 1, "", "not valid YAML: " + e.msg}});
   }
   if (!root || root.IsNull())

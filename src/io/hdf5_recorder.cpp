@@ -39,9 +39,11 @@ std::string utc_now() {
 // them (the reader would see only one of the two).
 const std::set<std::string>& reserved_meta_names() {
   static const std::set<std::string> names = {
-      "vdsim_version", "model_type",  "speed",   "config_file", "config_text", "integrator",
-      "status",        "stop_reason", "t_start", "t_end",       "t_reached",   "samples",
-      "events",        "wall_time",   "created", "solver",      "last_state"};
+      "vdsim_version", "model_type",  "speed",      "config_file",  "config_text",
+      "integrator",    "status",      "stop_reason", "t_start",    "t_end",
+      "t_reached",     "samples",     "events",      "wall_time",  "created",
+      "solver",        "last_state",  "speed_unit",  "t_start_unit", "t_end_unit",
+      "t_reached_unit", "wall_time_unit", "start_distance", "start_distance_unit"};
   return names;
 }
 
@@ -68,11 +70,12 @@ struct Hdf5Recorder::Impl {
 
   FileId file;
   GroupId meta;
-  Table time, states, outputs, inputs;
+  Table time, distance, states, outputs, inputs;
   Table ev_time, ev_name, ev_dir;
 
   // Row-major sample blocks: HDF5 stores rows contiguously, so a block is written as it is.
-  std::vector<double> t_buf, x_buf, y_buf, u_buf;
+  std::vector<double> t_buf, s_buf, x_buf, y_buf, u_buf;
+  double speed = 0.0, start_distance = 0.0;  // for /distance
   std::size_t rows_buffered = 0;
   std::size_t max_rows_buffered = 0;
   hsize_t rows_written = 0;
@@ -146,7 +149,8 @@ struct Hdf5Recorder::Impl {
     } catch (...) {
       state = State::broken;
       meta.reset();
-      for (Table* tb : {&time, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
+      for (Table* tb :
+           {&time, &distance, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
         tb->ds.reset();
       file.reset();
       std::error_code ec;
@@ -182,6 +186,13 @@ struct Hdf5Recorder::Impl {
     const auto nu = static_cast<hsize_t>(run.inputs.size());
     time = make_table(f, "time", 1, 1, H5T_IEEE_F64LE);
     write_attr(time.ds.get(), "unit", std::string("s"), part);
+    speed = run.speed;
+    start_distance = run.start_distance;
+    distance = make_table(f, "distance", 1, 1, H5T_IEEE_F64LE);
+    write_attr(distance.ds.get(), "unit", std::string("m"), part);
+    write_attr(distance.ds.get(), "description",
+               std::string("track position of the reference point: start_distance + speed × time"),
+               part);
     states = make_table(f, "states", 2, nx, H5T_IEEE_F64LE);
     describe_columns(states, run.states);
     outputs = make_table(f, "outputs", 2, ny, H5T_IEEE_F64LE);
@@ -207,6 +218,9 @@ struct Hdf5Recorder::Impl {
     write_attr(m, "vdsim_version", run.version.empty() ? std::string(version) : run.version, part);
     write_attr(m, "model_type", run.model_type, part);
     write_attr(m, "speed", run.speed, part);
+    write_attr(m, "speed_unit", std::string("m/s"), part);
+    write_attr(m, "start_distance", run.start_distance, part);
+    write_attr(m, "start_distance_unit", std::string("m"), part);
     write_attr(m, "config_file", run.config_file, part);
     write_attr(m, "integrator", run.integrator, part);
     write_attr(m, "created", utc_now(), part);
@@ -217,6 +231,7 @@ struct Hdf5Recorder::Impl {
     write_string_dataset(m, "config_text", run.config_text, part);
 
     t_buf.reserve(block_rows);
+    s_buf.reserve(block_rows);
     x_buf.reserve(block_rows * nx);
     y_buf.reserve(block_rows * ny);
     u_buf.reserve(block_rows * nu);
@@ -245,7 +260,7 @@ struct Hdf5Recorder::Impl {
 
   // Back to what was fully written before a failed block, so the tables stay the same length.
   void roll_back() noexcept {
-    for (Table* tb : {&time, &states, &outputs, &inputs}) {
+    for (Table* tb : {&time, &distance, &states, &outputs, &inputs}) {
       if (!tb->ds) continue;
       const hsize_t d[2] = {rows_written, tb->cols};
       H5Dset_extent(tb->ds.get(), d);
@@ -260,6 +275,7 @@ struct Hdf5Recorder::Impl {
 
   void clear_buffers() {
     t_buf.clear();
+    s_buf.clear();
     x_buf.clear();
     y_buf.clear();
     u_buf.clear();
@@ -293,6 +309,7 @@ struct Hdf5Recorder::Impl {
       const auto n = static_cast<hsize_t>(rows_buffered);
       if (n > 0) {
         append(time, H5T_NATIVE_DOUBLE, t_buf.data(), rows_written, n, "/time");
+        append(distance, H5T_NATIVE_DOUBLE, s_buf.data(), rows_written, n, "/distance");
         append(states, H5T_NATIVE_DOUBLE, x_buf.data(), rows_written, n, "/states");
         append(outputs, H5T_NATIVE_DOUBLE, y_buf.data(), rows_written, n, "/outputs");
         append(inputs, H5T_NATIVE_DOUBLE, u_buf.data(), rows_written, n, "/inputs");
@@ -329,6 +346,8 @@ struct Hdf5Recorder::Impl {
     write_attr(m, "samples", static_cast<std::int64_t>(rows_written), part);
     write_attr(m, "events", static_cast<std::int64_t>(events_written), part);
     write_attr(m, "wall_time", s.wall_time, part);
+    for (const char* name : {"t_start_unit", "t_end_unit", "t_reached_unit", "wall_time_unit"})
+      write_attr(m, name, std::string("s"), part);
     // The summary may name the integrator when the description could not (e.g. a fallback).
     if (!s.integrator.empty()) write_attr(m, "integrator", s.integrator, part);
 
@@ -374,11 +393,13 @@ struct Hdf5Recorder::Impl {
     if (io_error.empty()) attempt([&] { write_block(); });
     attempt([&] { write_summary(end); });
     attempt([&] {
-      for (Table* tb : {&time, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
+      for (Table* tb :
+           {&time, &distance, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
         tb->ds.reset();
       meta.reset();
       if (file.close() < 0) fail(part, "closing the file");
     });
+    if (options.before_rename) attempt([&] { options.before_rename(part); });
     attempt([&] {
       std::error_code ec;
       if (!options.overwrite && fs::exists(path, ec))
@@ -422,6 +443,19 @@ Hdf5Recorder::Hdf5Recorder(std::string path, Options options) : impl_(std::make_
 
 Hdf5Recorder::~Hdf5Recorder() {
   if (!impl_ || impl_->state != Impl::State::begun) return;
+  if (impl_->rows_written == 0 && impl_->rows_buffered == 0) {
+    // Nothing was recorded (the set-up failed after begin(), e.g. another recorder refused its
+    // channels): an existing <path> stays as it was, and no stub is left behind.
+    impl_->state = Impl::State::broken;
+    for (Table* tb : {&impl_->time, &impl_->distance, &impl_->states, &impl_->outputs,
+                      &impl_->inputs, &impl_->ev_time, &impl_->ev_name, &impl_->ev_dir})
+      tb->ds.reset();
+    impl_->meta.reset();
+    impl_->file.reset();
+    std::error_code ec;
+    fs::remove(impl_->part, ec);
+    return;
+  }
   try {
     Impl::Ending end;
     end.status = "incomplete";
@@ -461,6 +495,7 @@ void Hdf5Recorder::sample(double t, ConstVecRef x, ConstVecRef y, ConstVecRef u)
   check("inputs", u.size(), d.inputs.cols);
 
   d.t_buf.push_back(t);
+  d.s_buf.push_back(d.start_distance + d.speed * t);
   d.x_buf.insert(d.x_buf.end(), x.data(), x.data() + x.size());
   d.y_buf.insert(d.y_buf.end(), y.data(), y.data() + y.size());
   d.u_buf.insert(d.u_buf.end(), u.data(), u.data() + u.size());

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,10 @@ struct Hdf5RecorderOptions {
   // have come in since the last flush. Smaller values lose less on a crash but cost partial
   // chunk rewrites.
   long flush_every = 1024;
+  // Called in finish() after the file is complete and closed, before it is renamed, with the
+  // ".part" path: more groups can be added (vdsim run's /ride_indices) under the same
+  // protection as the samples. A throw is reported by finish() after the rename.
+  std::function<void(const std::string& part_path)> before_rename;
 };
 
 class Hdf5Recorder final : public Recorder {
@@ -37,8 +42,9 @@ class Hdf5Recorder final : public Recorder {
   // Throws vdsim::Error if <path> exists and !options.overwrite, if the directory does not
   // exist, or if the options are out of range. The file itself is created in begin().
   explicit Hdf5Recorder(std::string path, Options options = {});
-  // Without finish(): writes what is buffered, sets /meta/status "incomplete" and renames.
-  // Never throws.
+  // Without finish(): writes what is buffered, sets /meta/status "incomplete" and renames; when
+  // no sample was recorded (the run failed while being set up) the ".part" file is removed
+  // instead, so an existing <path> is never replaced by an empty file. Never throws.
   ~Hdf5Recorder() override;
 
   Hdf5Recorder(const Hdf5Recorder&) = delete;
@@ -51,6 +57,8 @@ class Hdf5Recorder final : public Recorder {
   // attempted even if an earlier one fails; the first failure is then thrown. Called without
   // begin() (a run that failed while being set up), it writes a file with no channels that
   // records the status and the reason.
+  // Besides /time the file has /distance (m): the excitation's reference point,
+  // RunDescription::start_distance + speed × t.
   void finish(const RunSummary& summary) override;
 
   const std::string& path() const;

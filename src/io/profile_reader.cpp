@@ -9,6 +9,7 @@
 #include "core/errors.hpp"
 #include "core/layout.hpp"
 #include "core/units.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 
@@ -43,12 +44,26 @@ std::pair<std::string, std::string> name_and_unit(const std::string& field) {
   return {field, ""};
 }
 
+// Rows a profile table may hold: 2e8, as for a generated profile (profile_spec.cpp); each row
+// costs 8 bytes per column plus the line number, and conditioning makes a few copies.
+constexpr std::size_t kMaxRows = 200000000;
+
+void check_rows(std::size_t rows, std::size_t columns, const std::string& path, int line) {
+  if (rows < kMaxRows) return;
+  const double gb = static_cast<double>(kMaxRows) * (8.0 * static_cast<double>(columns) + 4.0) / 1e9;
+  throw InputError({{path, line, 0, "",
+                     "more than 2e8 data lines: reading them would need more than " +
+                         std::to_string(static_cast<int>(gb + 0.5)) +
+                         " GB of memory (the limit is 2e8 lines); resample the profile coarser "
+                         "or split it"}});
+}
+
 }  // namespace
 
 ProfileTable read_profile_csv(const std::string& path, const std::string& channel_unit,
-                              const std::string& first_unit) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open profile file '" + path + "'");
+                              const std::string& first_unit,
+                              const std::map<std::string, std::string>& units) {
+  TextLineReader in(path, "profile file");
   ProfileTable t;
   t.file = path;
   std::vector<Diagnostic> problems;
@@ -59,8 +74,8 @@ ProfileTable read_profile_csv(const std::string& path, const std::string& channe
   std::string line;
   int lineno = 0;
   bool have_header = false;
-  while (std::getline(in, line)) {
-    ++lineno;
+  while (in.next(line)) {
+    lineno = in.line_number();
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
     const auto fields = split(s);
@@ -68,12 +83,26 @@ ProfileTable read_profile_csv(const std::string& path, const std::string& channe
       have_header = true;
       for (std::size_t j = 0; j < fields.size(); ++j) {
         auto [name, unit] = name_and_unit(fields[j]);
+        if (const auto given = units.find(name); given != units.end()) {
+          if (!unit.empty() && unit != given->second)
+            problem(lineno, name,
+                    "the header gives unit '" + unit + "' but the config's units: says '" +
+                        given->second + "'; keep one");
+          unit = given->second;
+        }
         if (name.empty())
           problem(lineno, "", "header column " + std::to_string(j + 1) + " has no name");
         t.names.push_back(name);
         t.units.push_back(unit);
         double f = 1.0;
-        if (!unit.empty()) {
+        if (unit.empty() && !name.empty()) {
+          // Never guessed: a file in ft and in read as metres is silently 40 times off.
+          problem(lineno, name,
+                  std::string(j == 0 ? "the distance column" : "column") + " '" + name +
+                      "' has no unit; write it in brackets, e.g. '" + name +
+                      (j == 0 ? " [m]" : (channel_unit == "m" ? " [mm]" : " [" + channel_unit + "]")) +
+                      "' (every column needs its unit), or give units: in the config");
+        } else if (!unit.empty()) {
           try {
             f = convert("1 " + unit, j == 0 ? first_unit : channel_unit);
           } catch (const UnitError& e) {
@@ -91,6 +120,7 @@ ProfileTable read_profile_csv(const std::string& path, const std::string& channe
       t.columns.assign(t.names.size(), {});
       continue;
     }
+    check_rows(t.lines.size(), t.names.size(), path, lineno);
     if (fields.size() != t.names.size()) {
       problem(lineno, "",
               "expected " + std::to_string(t.names.size()) + " values (" +
@@ -146,8 +176,6 @@ bool is_number(const std::string& f) {
 ProfileTable read_profile_columns(const std::string& path, const std::vector<std::string>& names,
                                   const std::vector<std::string>& units,
                                   const std::string& channel_unit) {
-  std::ifstream in(path);
-  if (!in) throw Error("cannot open profile file '" + path + "'");
   ProfileTable t;
   t.file = path;
   t.names = names;
@@ -171,10 +199,12 @@ ProfileTable read_profile_columns(const std::string& path, const std::vector<std
     factor.push_back(f);
   }
   if (!problems.empty()) throw InputError(std::move(problems));
+  TextLineReader in(path, "profile file");
   std::string line;
   int lineno = 0;
-  while (std::getline(in, line)) {
-    ++lineno;
+  while (in.next(line)) {
+    lineno = in.line_number();
+    check_rows(t.lines.size(), names.size(), path, lineno);
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
     const auto fields = split_whitespace(s);
@@ -208,13 +238,17 @@ ProfileTable read_profile_columns(const std::string& path, const std::vector<std
 }
 
 bool is_headerless_columns(const std::string& path) {
-  std::ifstream in(path);
   std::string line;
-  while (std::getline(in, line)) {
+  try {
+    TextLineReader in(path, "profile file");
+    while (in.next(line)) {
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
-    const auto fields = split_whitespace(s);
-    return std::all_of(fields.begin(), fields.end(), is_number);
+      const auto fields = split_whitespace(s);
+      return std::all_of(fields.begin(), fields.end(), is_number);
+    }
+  } catch (const InputError&) {
+    // Not readable or not text: the reader that is called next reports it.
   }
   return false;
 }

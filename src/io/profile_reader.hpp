@@ -1,15 +1,20 @@
 // Reading measured irregularity profiles from CSV files.
 //
 // Format: '#' starts a comment line; the first other line is a header of comma-separated column
-// names, each with an optional unit in brackets or parentheses: "distance [ft], alignment [in]".
+// names, each with its unit in brackets or parentheses: "distance [ft], alignment [in]".
 // The first column is the distance along the track (any length unit); the others are channels.
-// A column without a unit is in SI. Every later line holds one number per column.
+// Every column needs a unit, in the header or in `units` (column name -> unit, the config's
+// `units:`): a unit is never assumed, since a file in ft and in read as metres would be
+// silently 40 times off. Every later line holds one number per column.
+// The file is read as a stream (text_file.hpp): a directory, a FIFO, binary data or a line
+// over 1 MiB is refused at once, at most 2e8 data lines are read, and Ctrl-C is seen.
 //
 // Errors (vdsim::InputError, one Diagnostic per problem, with the file and line): a missing or
 // non-numeric value, NaN or infinity, distance that does not increase, a unit of the wrong
 // dimension, a column that is not there (with the columns that are).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,7 +35,8 @@ struct ProfileTable {
 // irregularity channels vdsim has).
 // `first_unit` is the SI unit of the first column (a length for profiles; "rad/m" for spectra).
 ProfileTable read_profile_csv(const std::string& path, const std::string& channel_unit = "m",
-                              const std::string& first_unit = "m");
+                              const std::string& first_unit = "m",
+                              const std::map<std::string, std::string>& units = {});
 
 // Headerless columns separated by whitespace (tabs or spaces), e.g. the EN 13036-5 reference
 // profiles of ERPUG ("0.050<TAB>-0.917510": distance in m, elevation in mm). `names` and

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -14,6 +15,7 @@
 #include "io/profile_files.hpp"
 #include "io/profile_reader.hpp"
 #include "io/spectrum_spec.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 
@@ -268,10 +270,20 @@ std::shared_ptr<const Profile> read_measured(ConfigNode& n, const std::string& t
   if (!(o.taper >= 0 && o.taper < 1)) n.error_at("band_taper", "must be in [0, 1) (0: ideal mask)");
   o.max_gap = n.quantity_or("max_gap", "m", 0.0);
   if (o.max_gap < 0) n.error_at("max_gap", "must be > 0 m (or absent: 10 × the median spacing)");
+  // units: {distance: ft, alignment: in} for a CSV whose header has no units (issue 16).
+  std::map<std::string, std::string> units;
+  if (auto u = n.child("units", false)) {
+    for (const auto& kv : u->node()) {
+      const std::string column = kv.first.Scalar();
+      if (const auto unit = u->string(column, true)) units[column] = *unit;
+    }
+    u->finish();
+  }
   if (!path) return nullptr;
   const std::string p = resolve(*path, base_dir).string();
   try {
-    const ProfileTable t = type == "hdf5" ? read_profile_hdf5(p, o.dataset) : read_profile_csv(p);
+    const ProfileTable t =
+        type == "hdf5" ? read_profile_hdf5(p, o.dataset) : read_profile_csv(p, "m", "m", units);
     return measured_profile(t, o);
   } catch (const InputError& e) {
     for (const auto& d : e.diagnostics()) n.error_at("path", "in profile " + d.str());
@@ -372,13 +384,9 @@ std::shared_ptr<const Profile> read_profile_node(ConfigNode n, const std::string
 
 GenerateSpec load_generate_spec(const std::string& path,
                                 const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, 0, "", "cannot open the profile spec"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
   GenerateSpec g;
   g.file = path;
-  g.text = ss.str();
+  g.text = read_text_file(path, "profile spec");
   ConfigContext ctx(path);
   YAML::Node root = load_yaml(g.text, path);
   apply_overrides(root, overrides, ctx);

@@ -6,17 +6,14 @@
 #include "analysis/weinstock_full_car.hpp"
 #include "analysis/weinstock_half_car.hpp"
 #include "io/config_node.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 
 namespace {
 
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, 0, "", "cannot open the config file"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return read_text_file(path, "config file");
 }
 
 // The printed issue keys of a struct's validate() at their config positions.

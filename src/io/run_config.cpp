@@ -6,6 +6,7 @@
 
 #include "core/layout.hpp"
 #include "io/config_node.hpp"
+#include "io/text_file.hpp"
 #include "io/model_factory.hpp"
 #include "io/profile_reader.hpp"
 #include "io/profile_spec.hpp"
@@ -98,6 +99,18 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   rc.overrides = overrides;
   ConfigContext ctx(name);
   YAML::Node root = load_yaml(text, name);
+  // Another command's file: say so, instead of listing its keys as unknown here.
+  if (root.IsMap() && !root["model"]) {
+    auto other = [&](const char* key, const std::string& command) {
+      if (!root[key]) return;
+      const YAML::Mark m = root[key].Mark();
+      throw InputError({{name, m.line + 1, m.column + 1, key,
+                         "this config is for `vdsim " + command + "` (it has '" + key +
+                             "' and no 'model'); run `vdsim " + command + " " + name + "`"}});
+    };
+    other("program", "reproduce");
+    if (root["axes"] || root["study"]) other(root["axes"] ? "axes" : "study", "sweep");
+  }
   apply_overrides(root, overrides, ctx);
 
   const fs::path base_dir =
@@ -169,6 +182,11 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
     s.cvode.rtol = in->number("rtol", false).value_or(1e-6);
     if (!(s.cvode.rtol > 0.0 && s.cvode.rtol < 1.0))
       in->error_at("rtol", "must be in (0, 1), got " + format_number(s.cvode.rtol));
+    else if (s.cvode.rtol < 1e-12)
+      // Doubles carry ~16 digits and CVODE raises a tolerance it cannot meet without saying
+      // so; refusing is better than a run that is not what was asked for.
+      in->error_at("rtol", "must be at least 1e-12 (double precision cannot honour " +
+                               format_number(s.cvode.rtol) + "; the solver would raise it)");
     s.cvode.atol_factor = in->number("atol_factor", false).value_or(1e-6);
     if (!(s.cvode.atol_factor > 0.0))
       in->error_at("atol_factor", "must be > 0 (atol_i = atol_factor × scale_i), got " +
@@ -194,7 +212,15 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
     s.cvode.max_order = static_cast<int>(
         in->integer("max_order", false, 1, method == "adams" ? 12 : 5).value_or(0));
     s.rk4_step = in->quantity_or("rk4_step", "s", 1e-3);
-    if (!(s.rk4_step > 0.0)) in->error_at("rk4_step", "must be > 0 s");
+    if (!(s.rk4_step > 0.0))
+      in->error_at("rk4_step", "must be > 0 s");
+    else if (s.method == SimulationSettings::Method::rk4 && s.rk4_step > s.output_interval)
+      // The stepper stops at every output time, so a longer step would be cut silently.
+      in->error_at("rk4_step", "is " + format_number(s.rk4_step) +
+                                   " s, longer than the output interval " +
+                                   format_number(s.output_interval) +
+                                   " s (every step would be cut to it); use rk4_step <= "
+                                   "output_interval");
     in->finish();
   } else if (model && model->has_analytic_jacobian()) {
     s.cvode.jacobian = CvodeOptions::JacobianKind::analytic;
@@ -275,6 +301,17 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
       top.error_at("track", e.what());
     }
   }
+  // A start state beyond a terminal condition (a wheelset off the rail) is an input error.
+  if (model && ctx.ok()) {
+    for (const auto& v :
+         start_state_violations(*model, *rc.excitation, rc.initial_state, s.t_start)) {
+      auto init = top.child("initial_state", false);
+      if (init && !v.states.empty() && init->has(v.states.front()))
+        init->error_at(v.states.front(), v.message);
+      else
+        top.error_at("initial_state", v.message);
+    }
+  }
   ctx.throw_if_any();
 
   rc.model = std::move(model);
@@ -308,11 +345,7 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
 }
 
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, 0, "", "cannot open the config file"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_run_config(ss.str(), path, overrides);
+  return parse_run_config(read_text_file(path, "config file"), path, overrides);
 }
 
 }  // namespace vdsim::io

@@ -12,6 +12,7 @@
 #include "core/layout.hpp"
 #include "core/units.hpp"
 #include "io/config_node.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 
@@ -27,15 +28,13 @@ std::string format_number(double v) {
 }
 
 std::string read_text(const std::string& path, const Diagnostic& where) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  try {
+    return read_text_file(path, "config file");
+  } catch (const InputError& e) {
     Diagnostic d = where;
-    d.message = "cannot open '" + path + "'";
+    d.message = "'" + path + "' " + e.diagnostics().front().message;
     throw InputError({d});
   }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // A value node as the text an override takes: scalars as they are, anything else as flow YAML.

@@ -18,7 +18,8 @@ namespace vdsim {
 
 struct RunDescription {
   std::string model_type;
-  double speed = 0.0;  // m/s
+  double speed = 0.0;           // m/s
+  double start_distance = 0.0;  // m, the track position of the reference point at t = 0
   std::vector<Channel> states;
   std::vector<Channel> outputs;
   std::vector<Channel> inputs;  // name + unit (scale unused)

@@ -54,6 +54,67 @@ void check_settings(const SimulationSettings& s) {
   if (!msg.empty()) throw Error("simulation settings: " + msg.substr(0, msg.size() - 1));
 }
 
+std::vector<StartStateViolation> start_state_violations(const Model& model,
+                                                        const Excitation& excitation,
+                                                        ConstVecRef x0, double t_start) {
+  std::vector<StartStateViolation> out;
+  const Layout& events = model.event_layout();
+  bool any_terminal = false;
+  for (std::size_t i = 0; i < events.size(); ++i) any_terminal = any_terminal || events[i].terminal;
+  if (!any_terminal || x0.size() != model.num_states()) return out;
+  ModelSystem system(model, excitation);
+  const auto n = static_cast<Eigen::Index>(events.size());
+  Vector g_ref(n), g_start(n), g_one(n);
+  const Vector zero = Vector::Zero(model.num_states());
+  system.events(t_start, zero, g_ref);
+  system.events(t_start, x0, g_start);
+  auto violated = [&](Eigen::Index i, double g) {
+    return g_ref[i] != 0.0 && std::isfinite(g_ref[i]) && !(g * g_ref[i] > 0.0);
+  };
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Channel& e = events[static_cast<std::size_t>(i)];
+    if (!e.terminal || !violated(i, g_start[i])) continue;
+    StartStateViolation v;
+    v.event = e.name;
+    v.description = e.description;
+    const Layout& states = model.state_layout();
+    std::vector<Eigen::Index> nonzero;
+    for (Eigen::Index j = 0; j < x0.size(); ++j) {
+      if (x0[j] == 0.0) continue;
+      nonzero.push_back(j);
+      Vector x = zero;
+      x[j] = x0[j];
+      system.events(t_start, x, g_one);
+      if (violated(i, g_one[i])) v.states.push_back(states[static_cast<std::size_t>(j)].name);
+    }
+    std::ostringstream os;
+    auto name_value = [&](Eigen::Index j) {
+      const Channel& c = states[static_cast<std::size_t>(j)];
+      os << c.name << " = " << x0[j] << (c.unit.empty() ? "" : " " + c.unit);
+    };
+    if (v.states.empty()) {
+      for (Eigen::Index j : nonzero) v.states.push_back(states[static_cast<std::size_t>(j)].name);
+      os << "the start state (";
+      for (std::size_t k = 0; k < nonzero.size(); ++k) {
+        if (k) os << ", ";
+        name_value(nonzero[k]);
+      }
+      os << ")";
+    } else {
+      for (std::size_t k = 0; k < v.states.size(); ++k) {
+        if (k) os << ", ";
+        name_value(static_cast<Eigen::Index>(states.index(v.states[k])));
+      }
+    }
+    os << " is already beyond the terminal condition " << e.name;
+    if (!e.description.empty()) os << " (" << e.description << ")";
+    os << " at t = " << t_start << " s; start inside it";
+    v.message = os.str();
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
 RunSummary simulate(const Model& model, const Excitation& excitation, ConstVecRef x0,
                     const SimulationSettings& settings, Recorder& recorder,
                     RunDescription description, const std::atomic<bool>* interrupt,
@@ -63,6 +124,12 @@ RunSummary simulate(const Model& model, const Excitation& excitation, ConstVecRe
     throw Error("initial state has " + std::to_string(x0.size()) + " entries, the model " +
                 std::to_string(model.num_states()));
   excitation.check_coverage(model.input_layout(), settings.t_start, settings.t_end);
+  if (const auto bad = start_state_violations(model, excitation, x0, settings.t_start);
+      !bad.empty()) {
+    std::vector<Diagnostic> d;
+    for (const auto& v : bad) d.push_back({"initial state", 0, 0, "", v.message});
+    throw InputError(std::move(d));
+  }
 
   const auto wall0 = std::chrono::steady_clock::now();
   ModelSystem system(model, excitation);
@@ -77,6 +144,7 @@ RunSummary simulate(const Model& model, const Excitation& excitation, ConstVecRe
 
   description.model_type = model.type_name();
   description.speed = model.speed();
+  description.start_distance = excitation.start_distance();
   description.states = model.state_layout().channels();
   description.outputs = model.output_layout().channels();
   description.inputs.clear();

@@ -65,4 +65,20 @@ RunSummary simulate(const Model& model, const Excitation& excitation, ConstVecRe
 // Throws vdsim::Error when the settings are unusable (t_end <= t_start, interval <= 0 ...).
 void check_settings(const SimulationSettings& s);
 
+// A start state already beyond a terminal condition (e.g. a wheelset placed off the rail) is an
+// input error, not a run that "stops" later on the crossing back. The allowed side of a
+// terminal event function g is its sign at the centred state x = 0 (where the models are
+// linearised) at t_start; x0 violates it when g(x0) has the other sign (or is 0). Each
+// violation names the state(s) responsible (those that alone violate it; else every non-zero
+// state), their value and the event's description (which gives the limit).
+struct StartStateViolation {
+  std::string event;        // e.g. "ws1.derail_left"
+  std::string description;  // the event's, e.g. "the wheelset left the rail (|u| > 0.03 m)"
+  std::vector<std::string> states;
+  std::string message;  // "ws1.y = 0.05 m is beyond ws1.derail_left: ..."
+};
+std::vector<StartStateViolation> start_state_violations(const Model& model,
+                                                        const Excitation& excitation,
+                                                        ConstVecRef x0, double t_start);
+
 }  // namespace vdsim

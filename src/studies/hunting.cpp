@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "excitation/excitation.hpp"
 
 namespace vdsim {
@@ -78,7 +79,8 @@ RunResult run_at(const Model& m, ConstVecRef x0, double duration, double measure
   // Enough samples to catch the peaks of a cycle of a few Hz: 400 per second.
   sim.output_interval = std::min(sim.output_interval, 2.5e-3);
   EnvelopeRecorder rec(m, s.channels, measure_from, 0.5 * (measure_from + duration));
-  const RunSummary summary = simulate(m, straight, x0, sim, rec, {});
+  // The time stepping polls the interrupt flag at every output sample (2.5 ms simulated).
+  const RunSummary summary = simulate(m, straight, x0, sim, rec, {}, &interrupt_flag());
   const double decay = rec.early[0] > 0 ? rec.late[0] / rec.early[0] : 0.0;
   return {rec.amplitude, decay, summary.last_state, summary};
 }
@@ -103,9 +105,11 @@ std::vector<HuntingPoint> hunting_sweep(const ModelAtSpeed& make, const std::vec
   std::vector<HuntingPoint> out;
   Vector x;
   for (std::size_t k = 0; k < speeds.size(); ++k) {
+    if (interrupt_requested()) break;  // the speeds done so far are the result
     const auto m = make(speeds[k]);
     if (k == 0) x = initial_state(*m, s);
     const RunResult r = run_at(*m, x, s.settle + s.measure, s.settle, s);
+    if (r.summary.status == RunStatus::interrupted) break;  // a half-measured speed is dropped
     HuntingPoint p;
     p.speed = speeds[k];
     p.amplitude = r.amplitude;
@@ -132,6 +136,12 @@ NonlinearCriticalSpeed nonlinear_critical_speed(const ModelAtSpeed& make, double
   // Grow the limit cycle at the top speed.
   const auto top = make(high);
   const RunResult grown = run_at(*top, initial_state(*top, s), s.settle + s.measure, s.settle, s);
+  if (grown.summary.status == RunStatus::interrupted) {
+    out.interrupted = true;
+    out.speed = NAN;
+    out.bracket_low = low;
+    return out;
+  }
   ++out.runs;
   out.limit_cycle_amplitude = grown.amplitude[0];
   if (!(grown.amplitude[0] > s.amplitude_floor))
@@ -142,19 +152,24 @@ NonlinearCriticalSpeed nonlinear_critical_speed(const ModelAtSpeed& make, double
   auto survives = [&](double v) {
     const auto m = make(v);
     const RunResult r = run_at(*m, cycle, s.settle + s.measure, s.settle, s);
+    if (r.summary.status == RunStatus::interrupted) throw Interrupted("interrupted");
     ++out.runs;
     return r.amplitude[0] >= s.survival_fraction * grown.amplitude[0] &&
            r.summary.status == RunStatus::completed;
   };
-  if (survives(low)) {
-    out.speed = low;
-    out.bracket_low = low;
-    return out;
-  }
   double lo = low, hi = high;
-  while (hi - lo > rel_tol * hi) {
-    const double mid = 0.5 * (lo + hi);
-    (survives(mid) ? hi : lo) = mid;
+  try {
+    if (survives(low)) {
+      out.speed = low;
+      out.bracket_low = low;
+      return out;
+    }
+    while (hi - lo > rel_tol * hi) {
+      const double mid = 0.5 * (lo + hi);
+      (survives(mid) ? hi : lo) = mid;
+    }
+  } catch (const Interrupted&) {
+    out.interrupted = true;  // the bracket so far is the (partial) answer
   }
   out.speed = hi;
   out.bracket_low = lo;

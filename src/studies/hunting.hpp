@@ -46,6 +46,8 @@ struct HuntingPoint {
   std::string status;             // "completed", or why the run stopped (derailment …)
 };
 
+// Stops at an interrupt (core/interrupt.hpp): the speeds completed so far are returned (fewer
+// points than speeds; the caller sees interrupt_requested()).
 std::vector<HuntingPoint> hunting_sweep(const ModelAtSpeed& make, const std::vector<double>& speeds,
                                         const HuntingSettings& s);
 
@@ -54,6 +56,7 @@ struct NonlinearCriticalSpeed {
   double bracket_low = 0.0;            // highest speed tested at which it died
   double limit_cycle_amplitude = 0.0;  // at the top speed, channel 0
   int runs = 0;
+  bool interrupted = false;  // Ctrl-C: [bracket_low, speed] is the bracket reached so far
 };
 NonlinearCriticalSpeed nonlinear_critical_speed(const ModelAtSpeed& make, double low, double high,
                                                 const HuntingSettings& s, double rel_tol = 1e-3);

@@ -45,8 +45,9 @@ foreach(c IN ITEMS weinstock/poly552_sample weinstock/r42_kinematic_wheelset wei
     COMMAND $<TARGET_FILE:vdsim> run ${cfg}/${c}.yaml -o ${cli_out}/${n}.h5 --force --csv ${cli_out}/${n}.csv)
 endforeach()
 
-# Without --force an existing file is kept and the message says how to replace it.
-vdsim_cli_test(cli.no_overwrite RC 1 MATCH "exists" "--force"
+# Without --force an existing file is kept and the message says how to replace it; refusing is
+# bad input (exit 2, issue 16).
+vdsim_cli_test(cli.no_overwrite RC 2 MATCH "exists" "--force"
   COMMAND $<TARGET_FILE:vdsim> run ${cfg}/weinstock/poly552_damped.yaml -o ${cli_out}/poly552_damped.h5)
 set_tests_properties(cli.no_overwrite PROPERTIES FIXTURES_REQUIRED poly552_run)
 
@@ -341,11 +342,11 @@ vdsim_cli_test(cli.run_derailment RC 3 MATCH "vdsim run: stopped" "reason: stopp
 # Without --force neither the run file nor the CSV is replaced, and a refused run creates nothing.
 add_test(NAME cli.no_overwrite_keeps_content COMMAND ${CMAKE_COMMAND}
   "-DCMD=$<TARGET_FILE:vdsim>|run|${cfg}/weinstock/poly552_damped.yaml|-o|${cli_out}/kept.h5"
-  -DRC=1 "-DMATCH=kept.h5' already exists|--force" -DKEEP=${cli_out}/kept.h5
+  -DRC=2 "-DMATCH=kept.h5' already exists|--force" -DKEEP=${cli_out}/kept.h5
   -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/expect_kept.cmake)
 add_test(NAME cli.no_overwrite_csv COMMAND ${CMAKE_COMMAND}
   "-DCMD=$<TARGET_FILE:vdsim>|run|${cfg}/weinstock/poly552_damped.yaml|-o|${cli_out}/kept_csv.h5|--csv|${cli_out}/kept.csv"
-  -DRC=1 "-DMATCH=kept.csv.*exists|--force" -DKEEP=${cli_out}/kept.csv -DABSENT=${cli_out}/kept_csv.h5
+  -DRC=2 "-DMATCH=kept.csv.*exists|--force" -DKEEP=${cli_out}/kept.csv -DABSENT=${cli_out}/kept_csv.h5
   -P ${CMAKE_CURRENT_SOURCE_DIR}/regression/expect_kept.cmake)
 set_tests_properties(cli.no_overwrite_keeps_content cli.no_overwrite_csv PROPERTIES LABELS cli)
 # SIGINT and SIGTERM during a run far too long to finish: exit 130, the file renamed from .part,
@@ -391,7 +392,8 @@ endif()
 set(fuzz_seeds ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/run_config)
 vdsim_cli_test(cli.check_deep_nesting RC 2 MATCH "bad_deep_nesting_flow.yaml:1:[0-9]+: not valid YAML: nested more than [0-9]+ levels"
   COMMAND $<TARGET_FILE:vdsim> check ${fuzz_seeds}/bad_deep_nesting_flow.yaml)
-vdsim_cli_test(cli.check_binary_junk RC 2 MATCH "bad_binary_junk.bin:[0-9]+:[0-9]+: not valid YAML"
+# Binary data is named once as such (issue 16), not echoed as YAML errors.
+vdsim_cli_test(cli.check_binary_junk RC 2 MATCH "bad_binary_junk.bin: not a text file"
   COMMAND $<TARGET_FILE:vdsim> check ${fuzz_seeds}/bad_binary_junk.bin)
 vdsim_cli_test(cli.check_empty RC 2 MATCH "bad_empty.yaml:1:1: the file is empty"
   COMMAND $<TARGET_FILE:vdsim> check ${fuzz_seeds}/bad_empty.yaml)

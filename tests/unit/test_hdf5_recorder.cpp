@@ -453,5 +453,53 @@ TEST(RunFile, MissingDatasetIsNamed) {
   }
 }
 
+
+// Issue 16: a run that fails while it is being set up (another recorder refused its channels,
+// after this one's begin()) must not replace an existing file with an empty stub.
+TEST(Hdf5Recorder, DestructionWithoutSamplesKeepsTheExistingFile) {
+  const fs::path file = test_dir() / "kept.h5";
+  {
+    std::ofstream(file) << "the user's earlier results";
+  }
+  {
+    Hdf5Recorder rec(file.string(), {.overwrite = true});
+    rec.begin(make_run());
+  }
+  std::ifstream in(file);
+  std::string text;
+  std::getline(in, text);
+  EXPECT_EQ(text, "the user's earlier results");
+  EXPECT_FALSE(fs::exists(file.string() + ".part"));
+}
+
+// Issue 16: the hook runs on the complete .part file before the rename (vdsim run stores
+// /ride_indices there), and /distance = start_distance + speed × time with unit attributes.
+TEST(Hdf5Recorder, BeforeRenameHookSeesThePartFileAndDistanceIsWritten) {
+  const fs::path file = test_dir() / "hooked.h5";
+  std::string seen;
+  bool final_existed = true;
+  {
+    Hdf5Recorder rec(file.string(), {.overwrite = true, .before_rename = [&](const std::string& p) {
+                                       seen = p;
+                                       final_existed = fs::exists(file);
+                                     }});
+    fs::remove(file);
+    RunDescription d = make_run();
+    d.speed = 2.0;
+    d.start_distance = 10.0;
+    rec.begin(d);
+    feed(rec, 5);
+    rec.finish(RunSummary{});
+  }
+  EXPECT_EQ(seen, file.string() + ".part");
+  EXPECT_FALSE(final_existed);
+  const RunFile rf = read_run_file(file.string());
+  ASSERT_EQ(rf.distance.size(), rf.time.size());
+  for (Eigen::Index i = 0; i < rf.time.size(); ++i)
+    EXPECT_DOUBLE_EQ(rf.distance[i], 10.0 + 2.0 * rf.time[i]);  // exact formula, same arithmetic
+  EXPECT_EQ(rf.text("speed_unit"), "m/s");
+  EXPECT_EQ(rf.text("t_end_unit"), "s");
+}
+
 }  // namespace
 }  // namespace vdsim
