@@ -190,6 +190,7 @@ int run_iri(const IriCommandOptions& o) {
   table.columns.push_back("samples");
   table.units.push_back("");
   fmt::print(" {:>8}   (IRI in m/km)\n", "samples");
+  std::size_t partial_segments = 0;
   for (std::size_t s = 0; s < r0.segments.size(); ++s) {
     const IriSegment& g = r0.segments[s];
     std::vector<double> row = {g.start, g.end};
@@ -199,8 +200,25 @@ int run_iri(const IriCommandOptions& o) {
       fmt::print(" {:>14.6f}", r.segments[s].iri);
     }
     row.push_back(static_cast<double>(g.samples));
-    fmt::print(" {:>8}\n", g.samples);
+    // A segment shorter than --segment (the profile's last, or the only one of a short
+    // profile) is an IRI over less road than asked for: said on its line and in the notes.
+    const bool partial = g.end - g.start < segment * (1.0 - 1e-9);
+    if (partial) ++partial_segments;
+    fmt::print(" {:>8}{}\n", g.samples,
+               partial ? fmt::format("   partial: {:.6g} m of {:.6g} m", g.end - g.start, segment)
+                       : "");
     table.rows.push_back(std::move(row));
+  }
+  if (partial_segments > 0) {
+    const std::string what =
+        r0.segments.size() == 1
+            ? fmt::format("the profile is shorter than one {:.6g} m segment: its IRI is for a "
+                          "partial segment of {:.6g} m",
+                          segment, r0.segments[0].end - r0.segments[0].start)
+            : fmt::format("{} of {} segments are partial (shorter than {:.6g} m)", partial_segments,
+                          r0.segments.size(), segment);
+    fmt::print(stderr, "vdsim iri: warning: {}\n", what);
+    table.notes.push_back("warning: " + what);
   }
   fmt::print("\n");
   for (std::size_t c = 0; c < cols.size(); ++c) {

@@ -290,10 +290,48 @@ std::vector<std::string> SweepConfig::metric_units() const {
   return u;
 }
 
+namespace {
+
+// "path hash\n" when `value`, relative to `dir`, names a regular file; "" otherwise.
+std::string file_hash_line(const std::string& value, const fs::path& dir) {
+  if (value.empty() || value.size() > 4096 || value.find('\n') != std::string::npos) return "";
+  std::error_code ec;
+  const fs::path p = fs::path(value).is_absolute() ? fs::path(value) : dir / value;
+  if (!fs::is_regular_file(p, ec)) return "";
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return p.lexically_normal().string() + " " + sweep::fingerprint(ss.str()) + "\n";
+}
+
+void hash_referenced(const YAML::Node& n, const fs::path& dir, std::string& out, int depth) {
+  if (depth > 64) return;
+  if (n.IsScalar()) {
+    out += file_hash_line(n.Scalar(), dir);
+  } else if (n.IsSequence()) {
+    for (const auto& item : n) hash_referenced(item, dir, out, depth + 1);
+  } else if (n.IsMap()) {
+    for (const auto& kv : n) {
+      // Outputs are written by the runs, not read: a previous run file must not count.
+      if (depth == 0 && kv.first.Scalar() == "output") continue;
+      hash_referenced(kv.second, dir, out, depth + 1);
+    }
+  }
+}
+
+}  // namespace
+
 std::string SweepConfig::fingerprint(const sweep::Case& c) const {
   std::ostringstream s;
   s.precision(17);
-  s << base_text << "\n--\n" << study.describe() << "\nsummary";
+  s << base_text << "\n--\n" << referenced_files;
+  const fs::path base_dir = fs::path(base_file).parent_path();
+  const std::vector<std::string> case_overrides = c.overrides();
+  for (const auto* list : {&common_overrides, &case_overrides})
+    for (const auto& o : *list)
+      if (const auto eq = o.find('='); eq != std::string::npos)
+        s << file_hash_line(o.substr(eq + 1), base_dir);
+  s << "\n--\n" << study.describe() << "\nsummary";
   for (const auto& m : summary) s << " " << m.name();
   s << " from " << summary_from << " runs " << write_runs << "\n";
   for (const auto& o : common_overrides) s << o << "\n";
@@ -319,6 +357,11 @@ SweepConfig parse_sweep_config(const std::string& text, const std::string& name,
     const YAML::Mark m = top.raw("base").Mark();
     try {
       sc.base_text = read_text(sc.base_file, {name, m.line + 1, m.column + 1, "base", ""});
+      try {
+        hash_referenced(YAML::Load(sc.base_text), p.parent_path(), sc.referenced_files, 0);
+      } catch (const YAML::Exception&) {
+        // Reported when the cases are built from the base config.
+      }
     } catch (const InputError& e) {
       ctx.error(top.raw("base"), "base", e.diagnostics().front().message);
     }

@@ -71,6 +71,10 @@ struct SweepConfig {
   std::string text;       // verbatim
   std::string base_file;  // resolved path
   std::string base_text;  // verbatim
+  // "path hash" lines of the files the base config refers to (profile CSV/HDF5 files, contact
+  // tables: any value that names an existing file beside it, outside output:), so a changed
+  // profile makes every case stale. Case overrides naming files are added per case.
+  std::string referenced_files;
   SweepStudy study;
   std::vector<std::string> common_overrides;  // the file's `set:`, then the command line's --set
   std::vector<sweep::Case> cases;
@@ -84,7 +88,8 @@ struct SweepConfig {
   // Columns of every case's metrics vector: "speed" (m/s) first, then the study's metrics.
   std::vector<std::string> metric_names() const;
   std::vector<std::string> metric_units() const;
-  // Identifies what a case computes: base text, study, summary, all overrides.
+  // Identifies what a case computes: base text, the content of the files it refers to, study,
+  // summary, all overrides.
   std::string fingerprint(const sweep::Case& c) const;
 
   // Where each case value came from in the sweep file, for messages: (case, key) → line/column.

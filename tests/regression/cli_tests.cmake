@@ -525,7 +525,19 @@ set(iri_ref ${PROJECT_SOURCE_DIR}/../shared/refdata/iri)
 set(iri_out ${cli_out}/iri)
 file(MAKE_DIRECTORY ${iri_out})
 file(WRITE ${iri_out}/nonuniform.txt "0.1 1.0\n0.2 1.5\n0.35 2.0\n0.4 2.0\n")
+# 15 m of a 0.5 m-wavelength, 1 mm sinusoid at 0.25 m (61 samples): longer than the 11 m
+# initialisation, shorter than one 20 m segment.
+set(partial_text "")
+foreach(i RANGE 1 61)
+  math(EXPR mm "(${i} % 2) * 2 - 1")
+  math(EXPR x_cm "${i} * 25")
+  string(APPEND partial_text "${x_cm}e-2 ${mm}\n")
+endforeach()
+file(WRITE ${iri_out}/partial.txt "${partial_text}")
 file(WRITE ${iri_out}/short.csv "distance [m], left [mm]\n0, 0\n1, 1\n2, 0\n3, 1\n")
+# The reference profiles are in ../shared: without it these skip (are not defined), as the
+# unit tests skip.
+if(EXISTS ${iri_ref})
 vdsim_cli_test(cli.iri_en13036_low RC 0
   MATCH "20000 samples, 0.05 … 1000 m, spacing 0.05 m" "slope base k = 5"
         "divided by 11.05 m" "\n +0 +20 +0\\.518182 +400" "\n +980 +1000 +0\\.543748 +395"
@@ -539,6 +551,7 @@ vdsim_cli_test(cli.iri_resampled RC 0
 vdsim_cli_test(cli.iri_segment_astm RC 0
   MATCH "divided by 11 m \\(ASTM E1926 literally\\)" "\n +900 +1000 +[0-9.]+ +1995" "mean of 10 segment values"
   COMMAND $<TARGET_FILE:vdsim> iri ${iri_ref}/en13036-5_high_dx0.05.txt --segment "0.1 km" --astm-init)
+endif()
 vdsim_cli_test(cli.iri_help RC 0 MATCH "--dx" "--segment" "--astm-init" "EN 13036-5"
   COMMAND $<TARGET_FILE:vdsim> iri --help)
 vdsim_cli_test(cli.iri_missing_file RC 2 MATCH "File does not exist: .*no_such_profile.txt"
@@ -550,9 +563,14 @@ vdsim_cli_test(cli.iri_too_short RC 2
   MATCH "short.csv:5: the profile is too short for the IRI: 3 m \\(4 samples at 1 m\\)"
   COMMAND $<TARGET_FILE:vdsim> iri ${iri_out}/short.csv)
 vdsim_cli_test(cli.iri_bad_unit RC 2 MATCH "--segment: \"20 kg\" has dimension mass but length"
-  COMMAND $<TARGET_FILE:vdsim> iri ${iri_ref}/en13036-5_low_dx0.05.txt --segment "20 kg")
+  COMMAND $<TARGET_FILE:vdsim> iri ${iri_out}/partial.txt --segment "20 kg")
 vdsim_cli_test(cli.iri_bad_elevation_unit RC 2 MATCH "--elevation-unit: .*unknown unit 'furlong'"
-  COMMAND $<TARGET_FILE:vdsim> iri ${iri_ref}/en13036-5_low_dx0.05.txt --elevation-unit furlong)
+  COMMAND $<TARGET_FILE:vdsim> iri ${iri_out}/partial.txt --elevation-unit furlong)
+# A profile shorter than one segment: the IRI is for a partial segment, and it says so (issue 16).
+vdsim_cli_test(cli.iri_partial_segment RC 0
+  MATCH "partial: 15\\.25 m of 20 m"
+        "warning: the profile is shorter than one 20 m segment: its IRI is for a partial segment"
+  COMMAND $<TARGET_FILE:vdsim> iri ${iri_out}/partial.txt)
 vdsim_cli_test(cli.run_golden_car RC 0 MATCH "vdsim run: completed \\(golden_car at 22.2222 m/s" FILE ${iri_out}/golden_car.h5
   COMMAND $<TARGET_FILE:vdsim> run ${cfg}/road/golden_car.yaml -o ${iri_out}/golden_car.h5 --force)
 vdsim_cli_test(cli.modes_golden_car RC 0 MATCH " 1\\.2363[0-9]* .*body\\.z" " 10\\.755[0-9]* .*wheel\\.z"

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <complex>
 #include <fstream>
 #include <numbers>
@@ -28,6 +29,12 @@ constexpr double pi = std::numbers::pi;
 
 std::string refdata(const std::string& name) {
   return std::string(VDSIM_SHARED_DIR) + "/refdata/iri/" + name;
+}
+
+// The reference profiles live in ../shared beside the repository; without it these tests skip
+// (as the other reference-data tests do) rather than fail.
+bool have_refdata() {
+  return std::filesystem::exists(refdata("en13036-5_low_dx0.05.txt"));
 }
 
 // The message of the InputError thrown by f ("" when none is thrown).
@@ -217,6 +224,7 @@ Reference en_profile(const std::string& level, bool subsample) {
 }
 
 TEST(Iri, En13036ReferenceProfilesMatchOfficialResults) {
+  if (!have_refdata()) GTEST_SKIP() << "reference profiles not found under " << refdata("");
   // Every 20 m value of the three profiles at 0.05 m and 0.1 m against the official table,
   // printed with 6 decimals: within half a unit of the 6th decimal.
   for (const std::string level : {"low", "medium", "high"}) {
@@ -260,6 +268,7 @@ double transient_bound_after_100m(double delta) {
 }
 
 TEST(Iri, LiteralAstmInitialisationChangesOnlyTheStart) {
+  if (!have_refdata()) GTEST_SKIP() << "reference profiles not found under " << refdata("");
   // Dividing the 11 m rise by 11 m instead of 11.1 m (0.1 m spacing) changes the initial state
   // by δ = rise (1/11 − 1/11.1). On the low profile the first segment moves by about
   // 0.007 m/km (refdata/iri/README.md); beyond 100 m by transient_bound_after_100m(δ).
@@ -276,6 +285,7 @@ TEST(Iri, LiteralAstmInitialisationChangesOnlyTheStart) {
 }
 
 TEST(Iri, GradeDoesNotChangeTheIri) {
+  if (!have_refdata()) GTEST_SKIP() << "reference profiles not found under " << refdata("");
   // A constant grade g adds the constant g to every slope input. With the literal ASTM
   // initialisation the initial slope also grows by exactly g (the rise g·n·dx over n·dx =
   // 11 m), the filter's steady state for a constant slope is z1 = z3 = g, and RS is
