@@ -136,8 +136,21 @@ int run_ride(const RideOptions& o) {
     throw InputError({{"command line", 0, 0, o.index.empty() ? "--index" : "--channel",
                        "--index and --channel go together (e.g. --index iso2631_wk --channel "
                        "body.accel_z)"}});
+  // Not a run file (or a damaged one): the argument is at fault, exit 2.
+  auto as_input = [&](const Error& e) {
+    return InputError({{o.file, 0, 0, "",
+                        std::string(e.what()) + "; `vdsim ride` reads a run file that `vdsim run` "
+                                                "wrote"}});
+  };
   if (o.index.empty()) {
-    const auto rows = read_ride_indices(o.file);
+    std::vector<StoredRideIndex> rows;
+    try {
+      rows = read_ride_indices(o.file);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw as_input(e);
+    }
     if (rows.empty()) {
       fmt::print(
           "{} has no stored ride indices (the run's config had no ride_indices:); "
@@ -177,10 +190,7 @@ int run_ride(const RideOptions& o) {
   } catch (const InputError&) {
     throw;
   } catch (const Error& e) {
-    // Not a run file (or a damaged one): the argument is at fault, exit 2.
-    throw InputError({{o.file, 0, 0, "",
-                       std::string(e.what()) + "; `vdsim ride` reads a run file that `vdsim run` "
-                                               "wrote"}});
+    throw as_input(e);
   }
   const std::vector<double> t(rf.time.data(), rf.time.data() + rf.time.size());
   std::vector<ride::IndexResult> results;

@@ -360,6 +360,17 @@ if(VDSIM_PYTHON)
     set_tests_properties(cli.run_sig${sig} PROPERTIES LABELS cli TIMEOUT 180)
   endforeach()
 endif()
+# Robustness (issue 16): one test per defect class (tests/regression/robustness_test.py).
+if(VDSIM_PYTHON)
+  foreach(scenario IN ITEMS bad_channels_keep_file bad_outputs hunting_sigint modes_sigint
+                            profile_sigint csv_units_required start_off_the_rail not_text
+                            weak_answers)
+    add_test(NAME cli.robust_${scenario} COMMAND ${VDSIM_PYTHON}
+      ${CMAKE_CURRENT_SOURCE_DIR}/regression/robustness_test.py $<TARGET_FILE:vdsim> ${cfg}
+      ${cli_out}/robust_${scenario} ${scenario})
+    set_tests_properties(cli.robust_${scenario} PROPERTIES LABELS cli TIMEOUT 120)
+  endforeach()
+endif()
 # Identical inputs give bit-identical run files (h5diff, every dataset): the nonlinear vehicle
 # with flange events, and a quarter car over a generated random road.
 find_program(VDSIM_H5DIFF h5diff)
