@@ -125,8 +125,8 @@ int run_hunting(const Options& o) {
         hunting_table(points, run.channels, o.mode + " (limit-cycle amplitude vs speed)", units);
     t.notes.push_back("linear critical speed " + speed_text(vref));
     if (points.size() < speeds.size())
-      t.notes.push_back(fmt::format(
-          "interrupted by the user: partial results, {} of {} speeds", points.size(), speeds.size()));
+      t.notes.push_back(fmt::format("interrupted by the user: partial results, {} of {} speeds",
+                                    points.size(), speeds.size()));
     in_user_unit(t);
     print_table(stdout, t);
     double lowest = INFINITY;

@@ -204,17 +204,18 @@ int run_iri(const IriCommandOptions& o) {
     // profile) is an IRI over less road than asked for: said on its line and in the notes.
     const bool partial = g.end - g.start < segment * (1.0 - 1e-9);
     if (partial) ++partial_segments;
-    fmt::print(" {:>8}{}\n", g.samples,
-               partial ? fmt::format("   partial: {:.6g} m of {:.6g} m", g.end - g.start, segment)
-                       : "");
+    fmt::print(
+        " {:>8}{}\n", g.samples,
+        partial ? fmt::format("   partial: {:.6g} m of {:.6g} m", g.end - g.start, segment) : "");
     table.rows.push_back(std::move(row));
   }
   if (partial_segments > 0) {
     const std::string what =
         r0.segments.size() == 1
-            ? fmt::format("the profile is shorter than one {:.6g} m segment: its IRI is for a "
-                          "partial segment of {:.6g} m",
-                          segment, r0.segments[0].end - r0.segments[0].start)
+            ? fmt::format(
+                  "the profile is shorter than one {:.6g} m segment: its IRI is for a "
+                  "partial segment of {:.6g} m",
+                  segment, r0.segments[0].end - r0.segments[0].start)
             : fmt::format("{} of {} segments are partial (shorter than {:.6g} m)", partial_segments,
                           r0.segments.size(), segment);
     fmt::print(stderr, "vdsim iri: warning: {}\n", what);

@@ -76,8 +76,8 @@ int run(const RunOptions& o) {
     check_output_path(csv, OutputKind::csv, o.force, o.csv.empty() ? "output.csv.file" : "--csv");
     check_distinct_outputs(out, "-o", csv, "--csv");
   }
-  const double samples = std::ceil((rc.settings.t_end - rc.settings.t_start) /
-                                   rc.settings.output_interval) + 1.0;
+  const double samples =
+      std::ceil((rc.settings.t_end - rc.settings.t_start) / rc.settings.output_interval) + 1.0;
   if (const std::int64_t free = free_bytes_for(out); free >= 0) {
     const double need = run_file_bytes(*rc.model, samples);
     if (need > static_cast<double>(free))
@@ -127,8 +127,8 @@ int run(const RunOptions& o) {
 
   ProgressBar bar(!o.no_progress && !o.quiet && stderr_is_terminal());
   const RunSummary s =
-      simulate(*rc.model, *rc.excitation, rc.initial_state, rc.settings, recorders, d, &interrupt_flag(),
-               [&](double t, double a, double b) { bar.update(t, a, b); });
+      simulate(*rc.model, *rc.excitation, rc.initial_state, rc.settings, recorders, d,
+               &interrupt_flag(), [&](double t, double a, double b) { bar.update(t, a, b); });
   bar.done();
 
   const double simulated = s.t_reached - s.t_start;

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "excitation/fft.hpp"
 
 namespace vdsim {
@@ -95,6 +96,8 @@ std::vector<double> sample_cosines(const std::vector<double>& Omega, const std::
   for (std::size_t k = 0; k < Omega.size(); ++k) {
     const Complex r = std::polar(1.0, Omega[k] * dx);
     for (std::size_t m0 = 0; m0 < n; m0 += block) {
+      // Ctrl-C (core/interrupt.hpp): a block is ~1 µs of work, the load is free.
+      if (interrupt_requested()) throw Interrupted("interrupted while generating a random profile");
       Complex c = std::polar(A[k], Omega[k] * dx * static_cast<double>(m0) + phase[k]);
       const std::size_t m1 = std::min(n, m0 + block);
       for (std::size_t m = m0; m < m1; ++m) {
@@ -118,6 +121,7 @@ void hermitian_ifft(const IfftGrid& g, const std::vector<Complex>& X, const std:
     a[k] = xk + i * yk;                              // X_k + i Y_k
     a[g.N - k] = std::conj(xk) + i * std::conj(yk);  // X_{N−k} = conj(X_k), same for Y
   }
+  throw_if_interrupted("generating a random profile");
   fft(a, true);  // Σ_k a_k e^{+2πikm/N}: no 1/N (the amplitudes are those of the cosines)
   x.resize(g.samples);
   if (y) y->resize(g.samples);

@@ -409,7 +409,8 @@ YAML::Node load_yaml(const std::string& text, const std::string& name) {
     if (const auto q = unclosed_quote(text, e.mark.line))
       throw InputError({{name, q->first, q->second, "",
                          "not valid YAML: this quote is not closed on its line (yaml-cpp gave up "
-                         "at line " + std::to_string(e.mark.line + 1) + ": " + e.msg + ")"}});
+                         "at line " +
+                             std::to_string(e.mark.line + 1) + ": " + e.msg + ")"}});
     throw InputError({{name, e.mark.line + 1, e.mark.column + 1, "", "not valid YAML: " + e.msg}});
   }
   if (!root || root.IsNull())

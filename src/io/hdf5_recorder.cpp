@@ -39,10 +39,11 @@ std::string utc_now() {
 // them (the reader would see only one of the two).
 const std::set<std::string>& reserved_meta_names() {
   static const std::set<std::string> names = {
-      "vdsim_version", "model_type",  "speed",      "config_file",  "config_text",
-      "integrator",    "status",      "stop_reason", "t_start",    "t_end",
-      "t_reached",     "samples",     "events",      "wall_time",  "created",
-      "solver",        "last_state",  "speed_unit",  "t_start_unit", "t_end_unit",
+      "vdsim_version",  "model_type",     "speed",          "config_file",
+      "config_text",    "integrator",     "status",         "stop_reason",
+      "t_start",        "t_end",          "t_reached",      "samples",
+      "events",         "wall_time",      "created",        "solver",
+      "last_state",     "speed_unit",     "t_start_unit",   "t_end_unit",
       "t_reached_unit", "wall_time_unit", "start_distance", "start_distance_unit"};
   return names;
 }
@@ -149,8 +150,7 @@ struct Hdf5Recorder::Impl {
     } catch (...) {
       state = State::broken;
       meta.reset();
-      for (Table* tb :
-           {&time, &distance, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
+      for (Table* tb : {&time, &distance, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
         tb->ds.reset();
       file.reset();
       std::error_code ec;
@@ -393,8 +393,7 @@ struct Hdf5Recorder::Impl {
     if (io_error.empty()) attempt([&] { write_block(); });
     attempt([&] { write_summary(end); });
     attempt([&] {
-      for (Table* tb :
-           {&time, &distance, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
+      for (Table* tb : {&time, &distance, &states, &outputs, &inputs, &ev_time, &ev_name, &ev_dir})
         tb->ds.reset();
       meta.reset();
       if (file.close() < 0) fail(part, "closing the file");

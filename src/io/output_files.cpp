@@ -67,28 +67,27 @@ void check_output_path(const std::string& path, OutputKind kind, bool overwrite,
   if (!fs::is_directory(dir, ec))
     bad(option, "cannot write '" + path + "': '" + dir.string() + "' is not a directory");
   // A real probe, not access(2): it also sees read-only file systems, ACLs and root's limits.
-  const std::string probe =
-      (dir / (".vdsim-write-probe-" + std::to_string(::getpid()))).string();
+  const std::string probe = (dir / (".vdsim-write-probe-" + std::to_string(::getpid()))).string();
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
   if (fd < 0) {
     const int e = errno;
     if (e != EEXIST)
-      bad(option, "cannot write '" + path + "' in directory '" + dir.string() +
-                      "': " + os_error_text(e));
+      bad(option,
+          "cannot write '" + path + "' in directory '" + dir.string() + "': " + os_error_text(e));
   } else {
     ::close(fd);
     ::unlink(probe.c_str());
   }
 }
 
-void check_distinct_outputs(const std::string& a, const std::string& option_a,
-                            const std::string& b, const std::string& option_b) {
+void check_distinct_outputs(const std::string& a, const std::string& option_a, const std::string& b,
+                            const std::string& option_b) {
   if (a.empty() || b.empty()) return;
   std::error_code ec;
   const fs::path pa = fs::weakly_canonical(a, ec), pb = fs::weakly_canonical(b, ec);
   if (pa == pb)
-    bad(option_b, option_a + " and " + option_b + " name the same file '" + b +
-                      "'; give each its own name");
+    bad(option_b,
+        option_a + " and " + option_b + " name the same file '" + b + "'; give each its own name");
 }
 
 void make_parent_directories(const std::string& path) {

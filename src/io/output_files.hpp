@@ -29,15 +29,16 @@ void check_output_path(const std::string& path, OutputKind kind, bool overwrite,
                        const std::string& option);
 
 // Two outputs of one command must differ (e.g. --csv and -o); throws InputError otherwise.
-void check_distinct_outputs(const std::string& a, const std::string& option_a,
-                            const std::string& b, const std::string& option_b);
+void check_distinct_outputs(const std::string& a, const std::string& option_a, const std::string& b,
+                            const std::string& option_b);
 
 // Creates the directories above `path` (after check_output_path passed).
 void make_parent_directories(const std::string& path);
 
 // Calls write(part) with part = path + ".part", then renames part over path. When write
 // throws (or the rename fails) the part file is removed and `path` is left as it was.
-void write_atomically(const std::string& path, const std::function<void(const std::string&)>& write);
+void write_atomically(const std::string& path,
+                      const std::function<void(const std::string&)>& write);
 
 // Free bytes for a new file at `path` (its nearest existing ancestor directory); -1 unknown.
 std::int64_t free_bytes_for(const std::string& path);

@@ -50,7 +50,8 @@ constexpr std::size_t kMaxRows = 200000000;
 
 void check_rows(std::size_t rows, std::size_t columns, const std::string& path, int line) {
   if (rows < kMaxRows) return;
-  const double gb = static_cast<double>(kMaxRows) * (8.0 * static_cast<double>(columns) + 4.0) / 1e9;
+  const double gb =
+      static_cast<double>(kMaxRows) * (8.0 * static_cast<double>(columns) + 4.0) / 1e9;
   throw InputError({{path, line, 0, "",
                      "more than 2e8 data lines: reading them would need more than " +
                          std::to_string(static_cast<int>(gb + 0.5)) +
@@ -97,11 +98,12 @@ ProfileTable read_profile_csv(const std::string& path, const std::string& channe
         double f = 1.0;
         if (unit.empty() && !name.empty()) {
           // Never guessed: a file in ft and in read as metres is silently 40 times off.
-          problem(lineno, name,
-                  std::string(j == 0 ? "the distance column" : "column") + " '" + name +
-                      "' has no unit; write it in brackets, e.g. '" + name +
-                      (j == 0 ? " [m]" : (channel_unit == "m" ? " [mm]" : " [" + channel_unit + "]")) +
-                      "' (every column needs its unit), or give units: in the config");
+          problem(
+              lineno, name,
+              std::string(j == 0 ? "the distance column" : "column") + " '" + name +
+                  "' has no unit; write it in brackets, e.g. '" + name +
+                  (j == 0 ? " [m]" : (channel_unit == "m" ? " [mm]" : " [" + channel_unit + "]")) +
+                  "' (every column needs its unit), or give units: in the config");
         } else if (!unit.empty()) {
           try {
             f = convert("1 " + unit, j == 0 ? first_unit : channel_unit);
@@ -242,8 +244,8 @@ bool is_headerless_columns(const std::string& path) {
   try {
     TextLineReader in(path, "profile file");
     while (in.next(line)) {
-    const std::string s = trim(line);
-    if (s.empty() || s[0] == '#') continue;
+      const std::string s = trim(line);
+      if (s.empty() || s[0] == '#') continue;
       const auto fields = split_whitespace(s);
       return std::all_of(fields.begin(), fields.end(), is_number);
     }

@@ -1,5 +1,7 @@
 #include "io/profile_spec.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -164,6 +166,15 @@ std::optional<std::pair<double, double>> read_band(ConfigNode& n, bool required)
   return std::pair{std::min((*band)[0], (*band)[1]), std::max((*band)[0], (*band)[1])};
 }
 
+// What a generated profile may take: half the physical memory, at most 4 GB (a track's input
+// is a small part of a run; more is almost always a mistaken length or dx), at least 1 GB.
+double generation_memory_limit() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  const double phys =
+      pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 8e9;
+  return std::max(1e9, std::min(4e9, 0.5 * phys));
+}
+
 std::shared_ptr<const Profile> read_random(ConfigNode& n, const std::string& channel,
                                            const fs::path& base_dir, const ProfileDefaults& d) {
   const std::size_t before = n.context().diagnostics().size();
@@ -233,10 +244,27 @@ std::shared_ptr<const Profile> read_random(ConfigNode& n, const std::string& cha
                    format_number(band->first) + " m: need dx <= " + format_number(band->first / 2) +
                    " m (two samples per wavelength), better " + format_number(band->first / 8) +
                    " m");
-  if (grid && spec.length / spec.dx > 2e8)
+  if (grid && spec.length / spec.dx > 2e8) {
     n.error_at("length", "gives more than 2e8 samples at dx = " + format_number(spec.dx) +
                              " m; use a coarser dx or a shorter length");
-  if (!clean() || !spec.spectrum || !band) return nullptr;
+  } else if (grid && spec.length > 0 && spec.dx > 0) {
+    // The inverse FFT holds the values and a padded complex spectrum: ~40 bytes per sample.
+    const double samples = spec.length / spec.dx + 1;
+    const double need = samples * 40.0 * (coherent ? 2.0 : 1.0);
+    const double limit = generation_memory_limit();
+    if (need > limit)
+      n.error_at("length",
+                 "gives " + format_number(samples) + " samples at dx = " + format_number(spec.dx) +
+                     " m, which need about " + format_number(need / 1e9) +
+                     " GB of memory to generate (40 bytes " + "per sample); the limit is " +
+                     format_number(limit / 1e9) +
+                     " GB (half this machine's memory, at most 4 GB); use a coarser dx or a "
+                     "shorter "
+                     "length");
+  }
+  // Generation is the expensive part: only once every cheap check of the whole config passed
+  // (run_config reads the track last), so a bad key elsewhere is reported at once.
+  if (!clean() || !spec.spectrum || !band || !n.context().ok()) return nullptr;
   try {
     if (coherent) {
       const ProfilePair pair = generate_road_pair(spec, coh);

@@ -6,10 +6,10 @@
 
 #include "core/layout.hpp"
 #include "io/config_node.hpp"
-#include "io/text_file.hpp"
 #include "io/model_factory.hpp"
 #include "io/profile_reader.hpp"
 #include "io/profile_spec.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 
@@ -143,17 +143,16 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   double start = 0.0;
   rc.excitation = std::make_shared<Excitation>(rc.speed, 0.0);
   std::map<std::string, std::shared_ptr<const Profile>> channels;
+  // The profiles are read after every other section (below): generating or reading one can
+  // take long, and a cheap mistake anywhere is reported first (read_profile skips generation
+  // once any problem is known).
+  std::vector<std::pair<std::string, ConfigNode>> profile_nodes;
   if (auto track = top.child("track", false)) {
     start = track->quantity_or("start", "m", 0.0);
-    for (const auto& ch : known_excitation_channels()) {
-      if (auto c = track->child(ch, false)) {
-        if (auto p = read_profile(*c, ch, base_dir)) channels[ch] = p;
-      }
-    }
+    for (const auto& ch : known_excitation_channels())
+      if (auto c = track->child(ch, false)) profile_nodes.emplace_back(ch, *c);
     track->finish();
   }
-  rc.excitation = std::make_shared<Excitation>(rc.speed, start);
-  for (const auto& [ch, p] : channels) rc.excitation->set(ch, p);
 
   // Simulation.
   SimulationSettings& s = rc.settings;
@@ -292,6 +291,11 @@ RunConfig parse_run_config(const std::string& text, const std::string& name,
   }
 
   top.finish();
+
+  for (auto& [ch, node] : profile_nodes)
+    if (auto p = read_profile(node, ch, base_dir)) channels[ch] = p;
+  rc.excitation = std::make_shared<Excitation>(rc.speed, start);
+  for (const auto& [ch, p] : channels) rc.excitation->set(ch, p);
 
   // Coverage of sampled profiles is a config problem too: report it with the others.
   if (model && ctx.ok()) {

@@ -256,7 +256,8 @@ RunFile read_run_file(const std::string& path) {
   const Eigen::Index n = rf.time.size();
   if (r.exists("distance")) {
     rf.distance = r.read_vector("distance");
-    if (rf.distance.size() != n) r.fail("'/distance' and '/time' differ in length (the file is damaged)");
+    if (rf.distance.size() != n)
+      r.fail("'/distance' and '/time' differ in length (the file is damaged)");
   }
   r.read_table("states", n, rf.states, rf.state_names, rf.state_units);
   r.read_table("outputs", n, rf.outputs, rf.output_names, rf.output_units);

@@ -20,11 +20,11 @@ struct RunFile {
 
   std::string path;  // as given to read_run_file
 
-  Eigen::VectorXd time;     // s, one entry per sample
+  Eigen::VectorXd time;      // s, one entry per sample
   Eigen::VectorXd distance;  // m, track position per sample (empty in files before /distance)
-  Eigen::MatrixXd states;   // samples x states
-  Eigen::MatrixXd outputs;  // samples x outputs
-  Eigen::MatrixXd inputs;   // samples x inputs
+  Eigen::MatrixXd states;    // samples x states
+  Eigen::MatrixXd outputs;   // samples x outputs
+  Eigen::MatrixXd inputs;    // samples x inputs
   std::vector<std::string> state_names, state_units;
   std::vector<std::string> output_names, output_units;
   std::vector<std::string> input_names, input_units;

@@ -44,7 +44,8 @@ bool looks_binary(const char* data, std::size_t n, std::size_t* at) {
 void check_input_file(const std::string& path, const std::string& what) {
   if (path.empty()) bad(path, 0, "no " + what + " given (an empty file name)");
   struct stat st {};
-  if (::stat(path.c_str(), &st) != 0) bad(path, 0, "cannot open the " + what + ": " + os_text(errno));
+  if (::stat(path.c_str(), &st) != 0)
+    bad(path, 0, "cannot open the " + what + ": " + os_text(errno));
   if (S_ISDIR(st.st_mode)) bad(path, 0, "is a directory, not a " + what);
   if (!S_ISREG(st.st_mode))
     bad(path, 0,
@@ -105,11 +106,13 @@ bool TextLineReader::fill() {
   const std::size_t n = std::fread(buf_.data() + old, 1, kBlock, f_);
   buf_.resize(old + n);
   if (n < kBlock) {
-    if (std::ferror(f_)) bad(path_, line_ + 1, "error reading the " + what_ + ": " + os_text(errno));
+    if (std::ferror(f_))
+      bad(path_, line_ + 1, "error reading the " + what_ + ": " + os_text(errno));
     eof_ = true;
   }
   std::size_t at = 0;
-  if (looks_binary(buf_.data() + old, n, &at)) bad(path_, 0, binary_message(what_, offset_ + old + at));
+  if (looks_binary(buf_.data() + old, n, &at))
+    bad(path_, 0, binary_message(what_, offset_ + old + at));
   return n > 0;
 }
 

@@ -453,14 +453,11 @@ TEST(RunFile, MissingDatasetIsNamed) {
   }
 }
 
-
 // Issue 16: a run that fails while it is being set up (another recorder refused its channels,
 // after this one's begin()) must not replace an existing file with an empty stub.
 TEST(Hdf5Recorder, DestructionWithoutSamplesKeepsTheExistingFile) {
   const fs::path file = test_dir() / "kept.h5";
-  {
-    std::ofstream(file) << "the user's earlier results";
-  }
+  { std::ofstream(file) << "the user's earlier results"; }
   {
     Hdf5Recorder rec(file.string(), {.overwrite = true});
     rec.begin(make_run());

@@ -10,8 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <complex>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>

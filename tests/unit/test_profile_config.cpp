@@ -4,6 +4,7 @@
 // `vdsim profile generate` shares the reader.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <numbers>
@@ -317,10 +318,61 @@ TEST(GenerateSpec, ChannelsDefaultsAndErrors) {
                      "'alignment'?)"),
               std::string::npos)
         << m;
+    // The cheap error stops the (expensive) generation, so the coverage of gauge, which needs
+    // the generated profile, is not checked yet (issue 16: cheap validation first).
+    EXPECT_EQ(m.find("channels.gauge: the profile covers"), std::string::npos) << m;
+  }
+  {
+    std::ofstream f(p);
+    f << "length: \"2 km\"\ndx: \"0.25 m\"\nchannels:\n"
+         "  gauge: {type: random, spectrum: fra:5, band: [1.5, 300], length: \"1 km\"}\n";
+  }
+  try {
+    io::load_generate_spec(p);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
     EXPECT_NE(
         m.find("channels.gauge: the profile covers 0 … 1000 m but the output needs 0 … 2000 m"),
         std::string::npos)
         << m;
+  }
+}
+
+// Issue 16: a cheap mistake anywhere in a run config is reported without generating a long
+// random track first (the track is read last, generation skipped once a problem is known), and
+// a track whose generation would not fit in memory is refused with the size and the limit.
+TEST(ProfileConfig, CheapErrorsBeforeGenerationAndMemoryBound) {
+  const std::string base =
+      "speed: \"20 m/s\"\nmodel: {type: quarter_car, parameters: {sprung_mass: \"400 kg\", "
+      "unsprung_mass: \"40 kg\", suspension_stiffness: \"20 kN/m\", suspension_damping: "
+      "\"1.5 kN*s/m\", tyre_stiffness: \"200 kN/m\", tyre_damping: 0, wheel_track: left}}\n"
+      "simulation: {duration: \"1 s\"}\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    io::parse_run_config(
+        base +
+            "track:\n  start: \"5 kg\"\n  left: {type: random, spectrum: "
+            "fra:4, band: [\"1 m\", \"50 m\"], dx: \"0.1 m\", length: \"100 km\"}\n",
+        "cheap.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("track.start"), std::string::npos) << m;
+  }
+  // 100 km at 0.1 m would take ~0.1 s to generate; the whole call must be far faster than
+  // generating (a loose 5 s bound that still catches a 43 s generation).
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  try {
+    io::parse_run_config(base +
+                             "track:\n  left: {type: random, spectrum: fra:4, band: "
+                             "[\"1 m\", \"50 m\"], dx: \"0.01 m\", length: \"1900 km\"}\n",
+                         "big.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("GB of memory to generate"), std::string::npos) << m;
+    EXPECT_NE(m.find("the limit is"), std::string::npos) << m;
   }
 }
 
