@@ -1,11 +1,12 @@
 # The damped POLY552 vehicle (poly552_damped.yaml) made nonlinear at the wheel/rail contact:
-# Johnson-Vermeulen creep saturating at mu*N (mu = 0.3, N = half the static axle load
-# (M/2 + m) g = 41.5 kN), conical wheels with the card's kg, and flange contact after the
+# Johnson-Vermeulen creep saturating at mu*N (mu = 0.3, N = the per-wheel load 20.75 kN, half the
+# static axle load (M/2 + m) g = 41.5 kN), conical wheels with the card's kg, and flange contact after the
 # 13/32 in lateral play of Weinstock's example (13/16 in total clearance) on a 1e7 N/m flange and
 # rail stiffness. A wheelset more than clearance + 20 mm from the rails has derailed: the run stops.
 # Linearised at the centred state (flanges out of contact) it is exactly the linear vehicle, whose
 # critical speed is 94.5 ft/s. The cards' large gravitational stiffness (9.49e4 lb/ft, 32 times a
-# cone's 2αW/l) keeps the wheelsets centred: flanging cycles exist down to 95 ft/s and none below,
+# cone's 2αW/l) keeps the wheelsets centred: flanging cycles exist down to 95 ft/s and none below
+# (non-flanging cycles exist between 94.49 and ≈ 94.9 ft/s),
 # so the branch meets zero amplitude at the linear critical speed (a supercritical, soft onset):
 #   vdsim hunting configs/weinstock/poly552_nonlinear.yaml --speeds "50:120:5 ft/s"
 # poly552_profiled.yaml puts the same vehicle on real wheel/rail profiles: a hard onset.

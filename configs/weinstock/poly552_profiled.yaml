@@ -8,7 +8,7 @@
 # band after 7.9 mm (1e7 N/m) complete the wheel/rail interface; a wheelset 15 mm off centre has
 # left the table and is taken as derailed.
 #
-# The result: the linearised vehicle starts to hunt at 63.5 m/s (a low-speed body-mode window,
+# The result: the linearised vehicle starts to hunt at 61.31 m/s (a low-speed body-mode window,
 # 19.8–25.9 m/s, closes again), but a flanging limit cycle grown above it survives far below —
 # a subcritical (hard) onset:
 #   vdsim hunting configs/weinstock/poly552_profiled.yaml --speeds "30:70:2.5"
