@@ -247,7 +247,14 @@ def colours(n):
 
 def mode_legend(modes, i):
     lab = modes.label(i)
-    return f"mode {i}: {lab}" if lab else f"mode {i}"
+    text = f"mode {i}: {lab}" if lab else f"mode {i}"
+    # Two modes with the same dominant states (e.g. the two wheelset modes) would read the
+    # same: the frequency at the lowest speed tells them apart.
+    if lab and sum(1 for j in modes.ids if modes.label(j) == lab) > 1:
+        m = modes.mode(i)
+        k = int(np.argmin(m["v"]))
+        text += f" ({m['frequency_hz'][k]:.3g} Hz at {m['v'][k]:.4g} {modes.speed_unit})"
+    return text
 
 
 def group_close(values, tol):
@@ -304,7 +311,13 @@ def plot_vs_speed(modes, ids, args):
             axz.plot(r[0], 0.0, marker, color=cols[r[1]], markersize=6, zorder=5)
             if np.isfinite(r[2]):
                 axf.plot(r[0], r[2], "o", color=cols[r[1]], markersize=4, zorder=5)
-        for g in group_close(v, 0.03 * (vmax - vmin or 1.0)):
+        # Labels closer than one rotated label's height (plus a gap) are merged, so they never
+        # overlap whatever the figure width: the height in pixels, converted to speed units.
+        fig.canvas.draw()
+        width_px = axz.get_window_extent().width or 1.0
+        label_px = 1.6 * plt.rcParams["font.size"] * 0.83 * fig.dpi / 72.0
+        tol = max(0.03, label_px / width_px) * (vmax - vmin or 1.0)
+        for g in group_close(v, tol):
             text = ", ".join(f"{v[k]:.4g}" for k in g) + f" {modes.speed_unit}"
             axz.annotate(text, xy=(v[g[-1]], 1.0), xycoords=("data", "axes fraction"),
                          xytext=(3, -4), textcoords="offset points", rotation=90, ha="left",

@@ -135,19 +135,28 @@ def default_title(run):
 
 def plot(run, groups, args):
     t = run.time()
+    speed = run.meta_number("speed")
+    start = run.meta_number("start_distance") or 0.0
     if args.x == "distance":
-        speed = run.meta_number("speed")
-        if not speed:
+        if "distance" in run.file:
+            x = run.file["distance"][:]  # the recorder's own track position (newer files)
+        elif speed:
+            x = start + speed * t
+        else:
             raise UserError(f"{run.path}: /meta has no speed, so there is no distance axis; "
                             "use --x time")
-        x, xlabel = speed * t, "distance [m]"
+        xlabel = "distance [m]"
     else:
         x, xlabel = t, "time [s]"
 
     fig, axes = plt.subplots(len(groups), 1, sharex=True, squeeze=False,
                              figsize=(10, 2.2 + 2.3 * len(groups)))
-    ev_t, _ = run.events() if args.events else ([], [])
-    ev_x = np.asarray(ev_t) * (run.meta_number("speed") if args.x == "distance" else 1.0)
+    ev_t, ev_names = run.events() if args.events else ([], [])
+    ev_x = start + np.asarray(ev_t) * (speed or 0.0) if args.x == "distance" else np.asarray(ev_t)
+    # One colour per event name, named in a figure legend with its count, so each line says
+    # which event it is.
+    kinds = list(dict.fromkeys(ev_names))
+    colour = {k: f"C{(i + 3) % 10}" for i, k in enumerate(kinds)}
     for ax, group in zip(axes[:, 0], groups):
         units = []
         for name in group:
@@ -157,8 +166,8 @@ def plot(run, groups, args):
             # Units go in the legend too when the subplot mixes them.
             label = f"{name} [{run.unit(name) or '-'}]" if len(units) > 1 else name
             ax.plot(x, run.column(name), label=label, linewidth=1.0)
-        for xe in ev_x:
-            ax.axvline(xe, color="0.5", linestyle=":", linewidth=0.8)
+        for xe, kind in zip(ev_x, ev_names or [""] * len(ev_x)):
+            ax.axvline(xe, color=colour.get(kind, "0.5"), linestyle=":", linewidth=0.9)
         label = ", ".join(u or "-" for u in units)
         ax.set_ylabel(f"{group[0]} [{label}]" if len(group) == 1 else f"[{label}]")
         if len(group) > 1:
@@ -168,6 +177,12 @@ def plot(run, groups, args):
     if len(x):
         axes[-1, 0].set_xlim(x[0], x[-1])
 
+    if kinds:
+        from matplotlib.lines import Line2D
+        handles = [Line2D([], [], color=colour[k], linestyle=":", linewidth=1.5,
+                          label=f"{k} ({ev_names.count(k)}×)") for k in kinds]
+        fig.legend(handles=handles, loc="lower center", ncol=min(len(kinds), 4),
+                   fontsize="small", title="events", title_fontsize="small", frameon=False)
     title = args.title or default_title(run)
     status = run.meta_text("status", "?")
     if status != "completed":
@@ -176,6 +191,9 @@ def plot(run, groups, args):
     # Long error texts would run off the figure: keep about the first 200 characters.
     fig.suptitle(title if len(title) < 200 else title[:197] + "...", fontsize="medium")
     fig.tight_layout()
+    if kinds:  # room for the events legend below the x axis
+        rows = (len(kinds) + 3) // 4
+        fig.subplots_adjust(bottom=min(0.4, 0.05 + 0.05 * (rows + 1)))
     return fig
 
 
