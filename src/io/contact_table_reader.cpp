@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 namespace {
@@ -81,8 +82,8 @@ double value_at(const std::vector<std::vector<double>>& col, int j, double x, do
 
 elements::ContactTable read_dytsi_contact_table(const std::string& path,
                                                 double contact_half_distance) {
-  std::ifstream in(path);
-  if (!in) throw InputError({{path, 0, 0, "", "cannot open the DYTSI contact table"}});
+  // Streaming, text only, Ctrl-C polled (text_file.hpp).
+  TextLineReader in(path, "DYTSI contact table");
   std::vector<Diagnostic> problems;
   auto problem = [&](int line, const std::string& msg) {
     if (problems.size() < 20) problems.push_back({path, line, 0, "", msg});
@@ -106,8 +107,8 @@ elements::ContactTable read_dytsi_contact_table(const std::string& path,
   std::string line;
   int lineno = 0;
   bool header = false;
-  while (std::getline(in, line)) {
-    ++lineno;
+  while (in.next(line)) {
+    lineno = in.line_number();
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     if (line[first] == '"') {  // the header of quoted column names
