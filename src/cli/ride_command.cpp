@@ -137,20 +137,19 @@ int run_ride(const RideOptions& o) {
                        "--index and --channel go together (e.g. --index iso2631_wk --channel "
                        "body.accel_z)"}});
   // Not a run file (or a damaged one): the argument is at fault, exit 2.
-  auto as_input = [&](const Error& e) {
-    return InputError({{o.file, 0, 0, "",
-                        std::string(e.what()) + "; `vdsim ride` reads a run file that `vdsim run` "
-                                                "wrote"}});
-  };
-  if (o.index.empty()) {
-    std::vector<StoredRideIndex> rows;
+  auto reading = [&](auto&& read) {
     try {
-      rows = read_ride_indices(o.file);
+      return read();
     } catch (const InputError&) {
       throw;
     } catch (const Error& e) {
-      throw as_input(e);
+      throw InputError(
+          {{o.file, 0, 0, "",
+            std::string(e.what()) + "; `vdsim ride` reads a run file that `vdsim run` wrote"}});
     }
+  };
+  if (o.index.empty()) {
+    const auto rows = reading([&] { return read_ride_indices(o.file); });
     if (rows.empty()) {
       fmt::print(
           "{} has no stored ride indices (the run's config had no ride_indices:); "
@@ -184,14 +183,7 @@ int run_ride(const RideOptions& o) {
           {{"command line", 0, 0, "--static-load", "only the dlc index takes a static load"}});
     spec.static_load = quantity_option(o.static_load, "N", "--static-load", "\"60 kN\"");
   }
-  RunFile rf;
-  try {
-    rf = read_run_file(o.file);
-  } catch (const InputError&) {
-    throw;
-  } catch (const Error& e) {
-    throw as_input(e);
-  }
+  const RunFile rf = reading([&] { return read_run_file(o.file); });
   const std::vector<double> t(rf.time.data(), rf.time.data() + rf.time.size());
   std::vector<ride::IndexResult> results;
   for (const auto& ch : o.channels) {

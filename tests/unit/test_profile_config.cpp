@@ -303,40 +303,35 @@ TEST(GenerateSpec, ChannelsDefaultsAndErrors) {
   // Overrides, unknown channels, uncovered output.
   const io::GenerateSpec g2 = io::load_generate_spec(p, {"seed=20"});
   EXPECT_NE(g2.profiles[0]->describe().find("seed 20,"), std::string::npos);
-  {
-    std::ofstream f(p);
-    f << "length: \"2 km\"\ndx: \"0.25 m\"\nchannels:\n"
-         "  alignmnt: {type: random, spectrum: fra:5, band: [1.5, 300]}\n"
-         "  gauge: {type: random, spectrum: fra:5, band: [1.5, 300], length: \"1 km\"}\n";
-  }
-  try {
-    io::load_generate_spec(p);
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("spec.yaml:4:3: channels.alignmnt: unknown channel 'alignmnt' (did you mean "
-                     "'alignment'?)"),
-              std::string::npos)
-        << m;
-    // The cheap error stops the (expensive) generation, so the coverage of gauge, which needs
-    // the generated profile, is not checked yet (issue 16: cheap validation first).
-    EXPECT_EQ(m.find("channels.gauge: the profile covers"), std::string::npos) << m;
-  }
-  {
-    std::ofstream f(p);
-    f << "length: \"2 km\"\ndx: \"0.25 m\"\nchannels:\n"
-         "  gauge: {type: random, spectrum: fra:5, band: [1.5, 300], length: \"1 km\"}\n";
-  }
-  try {
-    io::load_generate_spec(p);
-    FAIL();
-  } catch (const InputError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(
-        m.find("channels.gauge: the profile covers 0 … 1000 m but the output needs 0 … 2000 m"),
-        std::string::npos)
-        << m;
-  }
+  // The errors of a spec written to `p` (load_generate_spec must refuse it).
+  auto errors_of_spec = [&](const std::string& channels) {
+    {
+      std::ofstream f(p);
+      f << "length: \"2 km\"\ndx: \"0.25 m\"\nchannels:\n" << channels;
+    }
+    try {
+      io::load_generate_spec(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "accepted: " << channels;
+    return std::string();
+  };
+  const std::string short_gauge =
+      "  gauge: {type: random, spectrum: fra:5, band: [1.5, 300], length: \"1 km\"}\n";
+  std::string m = errors_of_spec("  alignmnt: {type: random, spectrum: fra:5, band: [1.5, 300]}\n" +
+                                 short_gauge);
+  EXPECT_NE(m.find("spec.yaml:4:3: channels.alignmnt: unknown channel 'alignmnt' (did you mean "
+                   "'alignment'?)"),
+            std::string::npos)
+      << m;
+  // The cheap error stops the (expensive) generation, so the coverage of gauge, which needs
+  // the generated profile, is not checked yet (issue 16: cheap validation first).
+  EXPECT_EQ(m.find("channels.gauge: the profile covers"), std::string::npos) << m;
+  m = errors_of_spec(short_gauge);
+  EXPECT_NE(m.find("channels.gauge: the profile covers 0 … 1000 m but the output needs 0 … 2000 m"),
+            std::string::npos)
+      << m;
 }
 
 // Issue 16: a cheap mistake anywhere in a run config is reported without generating a long
