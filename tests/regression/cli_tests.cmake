@@ -364,7 +364,7 @@ endif()
 if(VDSIM_PYTHON)
   foreach(scenario IN ITEMS bad_channels_keep_file bad_outputs hunting_sigint modes_sigint
                             profile_sigint csv_units_required start_off_the_rail not_text
-                            weak_answers)
+                            weak_answers disk_space_warning)
     add_test(NAME cli.robust_${scenario} COMMAND ${VDSIM_PYTHON}
       ${CMAKE_CURRENT_SOURCE_DIR}/regression/robustness_test.py $<TARGET_FILE:vdsim> ${cfg}
       ${cli_out}/robust_${scenario} ${scenario})

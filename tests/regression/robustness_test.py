@@ -110,6 +110,21 @@ def main():
         expect([vdsim, "modes", damped, "--speeds", "10:20:5", "--csv", "exists.csv"], 2, "--force")
         if open("exists.csv").read() != "mine\n":
             fail("exists.csv was changed")
+    elif scenario == "disk_space_warning":
+        # Defect 7: a run whose file will not fit the free disk space is warned about at once.
+        import shutil
+        samples = 9e8  # just under the 1e9 limit
+        if shutil.disk_usage(work).free > samples * 8 * 20:
+            print("ok (skipped: more free disk space than this run could need)")
+            return
+        rc, out, took = interrupt_after([vdsim, "run", damped, "-o", "huge.h5", "--force",
+                                         "--no-progress", "--set", "simulation.duration=9e4 s",
+                                         "--set", "simulation.output_interval=1e-4 s"], 2)
+        if "may need up to" not in out or "GB are free" not in out:
+            fail("no disk space warning")
+        if rc != 130:
+            fail("exit %d, expected 130" % rc)
+        os.remove("huge.h5")
     elif scenario == "hunting_sigint":
         # Defect 2: Ctrl-C during a long hunting study: exit 130 soon, partial table written.
         for f in ("hunt.csv",):
@@ -136,7 +151,7 @@ def main():
         # Defect 2: reading a large profile stops at Ctrl-C.
         with open("big.csv", "w") as f:
             f.write("distance [m], alignment [mm]\n")
-            for k in range(40):
+            for k in range(20):  # 4e6 lines, ~40 MB: seconds to read, well over 0.3 s
                 f.write("".join("%d, 1\n" % (k * 200000 + i) for i in range(200000)))
         rc, out, took = interrupt_after([vdsim, "profile", "inspect", "big.csv"], 0.3)
         if rc not in (130, 2):  # 2: the (unsorted) file was already rejected: not this test
