@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "analysis/iri.hpp"
 #include "cli/commands.hpp"
@@ -72,19 +73,11 @@ io::ProfileTable read_table(const IriCommandOptions& o) {
   if (io::is_headerless_columns(o.file))
     return io::read_profile_columns(o.file, {"distance", "elevation"},
                                     {"m", o.elevation_unit.empty() ? "mm" : o.elevation_unit});
-  io::ProfileTable t = io::read_profile_csv(o.file);
-  if (!o.elevation_unit.empty()) {
-    const double f = convert("1 " + o.elevation_unit, "m");
-    for (std::size_t j = 1; j < t.names.size(); ++j) {
-      if (!t.units[j].empty())
-        throw InputError({{o.file, t.lines.empty() ? 0 : t.lines.front() - 1, 0, "--elevation-unit",
-                           "column '" + t.names[j] + "' has its own unit [" + t.units[j] +
-                               "] in the header; --elevation-unit applies only to columns "
-                               "without one"}});
-      for (double& v : t.columns[j]) v *= f;
-    }
-  }
-  return t;
+  // --elevation-unit is the unit of the channel columns without one in the header (a CSV
+  // column's unit is never assumed).
+  std::map<std::string, std::string> units;
+  if (!o.elevation_unit.empty()) units["*"] = o.elevation_unit;
+  return io::read_profile_csv(o.file, "m", "m", units);
 }
 
 std::string num(double v) {

@@ -84,8 +84,15 @@ ProfileTable read_profile_csv(const std::string& path, const std::string& channe
       have_header = true;
       for (std::size_t j = 0; j < fields.size(); ++j) {
         auto [name, unit] = name_and_unit(fields[j]);
-        if (const auto given = units.find(name); given != units.end()) {
-          if (!unit.empty() && unit != given->second)
+        auto given = units.find(name);
+        if (given == units.end() && j > 0) given = units.find("*");  // every channel
+        if (given != units.end()) {
+          if (!unit.empty() && given->first == "*")
+            problem(lineno, name,
+                    "column '" + name + "' has its own unit [" + unit +
+                        "] in the header; the unit given for the channels (e.g. "
+                        "--elevation-unit) applies only to columns without one");
+          else if (!unit.empty() && unit != given->second)
             problem(lineno, name,
                     "the header gives unit '" + unit + "' but the config's units: says '" +
                         given->second + "'; keep one");
