@@ -11,6 +11,7 @@
 #include <fstream>
 #include <numbers>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "core/errors.hpp"
@@ -311,6 +312,46 @@ TEST(SweepConfig, RangeAxisAndCommonSettings) {
   EXPECT_EQ(sc.folder, "somewhere");
   EXPECT_EQ(sc.metric_names(), (std::vector<std::string>{"speed", "max_abs(ws1.y)"}));
   EXPECT_NE(sc.fingerprint(sc.cases[0]), sc.fingerprint(sc.cases[1]));
+}
+
+// Issue 16: a case's fingerprint covers the content of the files the base config refers to
+// (here a profile CSV, and one named by a case override), so a changed profile is not resumed
+// from stale results.
+TEST(SweepConfig, FingerprintCoversReferencedFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "vdsim_sweep_fingerprint";
+  std::filesystem::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+  };
+  write("a.csv", "distance [m], alignment [mm]\n0, 0\n100, 1\n");
+  write("b.csv", "distance [m], alignment [mm]\n0, 0\n100, 2\n");
+  std::ifstream base_in(std::string(VDSIM_SOURCE_DIR) + "/configs/weinstock/poly552_damped.yaml");
+  std::stringstream base;
+  base << base_in.rdbuf();
+  std::string text = base.str();
+  text.replace(text.find("track:"), 6, "unused_track:");
+  write("base.yaml", text + "\ntrack:\n  alignment: {type: file, path: a.csv}\n");
+  const std::string sweep =
+      "base: base.yaml\nstudy: run\naxes:\n  - {key: track.alignment.path, values: [a.csv, "
+      "b.csv]}\nsummary: [\"max_abs(ws1.y)\"]\noutput: {folder: out}\n";
+  const std::string name = (dir / "sweep.yaml").string();
+  // Files are hashed when the fingerprint is taken (what a resumed sweep compares with the
+  // stored record), so each state's fingerprints are taken at once.
+  auto prints = [&] {
+    const io::SweepConfig sc = io::parse_sweep_config(sweep, name);
+    EXPECT_EQ(sc.cases.size(), 2u);
+    return std::vector<std::string>{sc.fingerprint(sc.cases[0]), sc.fingerprint(sc.cases[1])};
+  };
+  const auto before = prints();
+  EXPECT_EQ(before, prints());                                     // deterministic
+  write("a.csv", "distance [m], alignment [mm]\n0, 0\n100, 3\n");  // the base's profile changed
+  const auto after = prints();
+  EXPECT_NE(before[0], after[0]);
+  EXPECT_NE(before[1], after[1]);  // the base config still names a.csv
+  write("b.csv", "distance [m], alignment [mm]\n0, 0\n100, 4\n");  // the second case's profile
+  const auto later = prints();
+  EXPECT_EQ(after[0], later[0]);
+  EXPECT_NE(after[1], later[1]);
 }
 
 TEST(SweepConfig, MappingValuesPassAsFlowYaml) {
