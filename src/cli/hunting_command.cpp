@@ -9,6 +9,7 @@
 #include "cli/hunting_continuation.hpp"
 #include "cli/table_output.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 #include "core/units.hpp"
 #include "io/run_config.hpp"
 #include "studies/hunting_study.hpp"
@@ -26,6 +27,7 @@ struct Options {
 };
 
 int run_hunting(const Options& o) {
+  check_outputs(o.csv, o.h5, o.force);
   const io::RunConfig rc = io::load_run_config(o.config, o.overrides);
   const Range r = parse_range(o.speeds, "m/s", "--speeds", 20);
   HuntingSettings s;
@@ -37,9 +39,21 @@ int run_hunting(const Options& o) {
   s.simulation = rc.settings;
   const Model& m = *rc.model;
   s.initial_state = rc.initial_state;
+  // Speeds are shown in the unit --speeds was given in (m/s when none), to 6 digits.
+  const std::string unit = r.unit.empty() ? "m/s" : r.unit;
+  const double factor = r.unit.empty() ? 1.0 : r.display_factor;
   auto speed_text = [&](double v) {
-    if (r.unit.empty() || r.display_factor == 1.0) return fmt::format("{:.6g} m/s", v);
-    return fmt::format("{:.6g} {} ({:.6g} m/s)", v / r.display_factor, r.unit, v);
+    if (unit == "m/s") return fmt::format("{:.6g} m/s", v);
+    return fmt::format("{:.6g} {} ({:.6g} m/s)", v / factor, unit, v);
+  };
+  // A table's speed columns in that unit.
+  auto in_user_unit = [&](ResultTable& t) {
+    for (std::size_t j = 0; j < t.units.size(); ++j) {
+      if (t.units[j] != "m/s") continue;
+      t.units[j] = unit;
+      for (auto& row : t.rows)
+        if (j < row.size()) row[j] /= factor;
+    }
   };
   fmt::print("{}: {}; disturbance: {}\n", o.config, m.type_name(),
              "initial state from the config or --disturbance");
@@ -67,10 +81,13 @@ int run_hunting(const Options& o) {
                             o.force);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  const HuntingStudy h = hunting_study(m, rc.model_at_speed, r.values, s, study);
+  HuntingStudy h = hunting_study(m, rc.model_at_speed, r.values, s, study);
   print_reference(h);
+  for (auto& t : h.tables) in_user_unit(t);
   if (o.mode == "bisection") {
     const NonlinearCriticalSpeed& nc = h.bisection;
+    if (nc.interrupted)
+      fmt::print(stderr, "vdsim hunting: interrupted; the bracket reached so far is below\n");
     fmt::print(
         "nonlinear critical speed (a limit cycle grown at {} survives down to): {}\n"
         "  (bracket {} … {}; limit-cycle amplitude at the top {:.4g}; {} runs)\n",
@@ -84,9 +101,14 @@ int run_hunting(const Options& o) {
     else
       fmt::print("no sustained limit cycle at these speeds\n");
   }
-  fmt::print("{:.2f} s\n",
+  fmt::print("study wall time: {:.2f} s\n",
              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   write_outputs(h.tables, h.names, o.csv, o.h5, o.force);
+  if (interrupt_requested()) {
+    fmt::print(stderr, "vdsim hunting: interrupted; the partial results above{} are marked so\n",
+               o.csv.empty() && o.h5.empty() ? "" : " (and in the output files)");
+    return 130;
+  }
   return 0;
 }
 

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "analysis/iri.hpp"
 #include "cli/commands.hpp"
@@ -52,6 +53,7 @@ double length_option(const std::string& text, const std::string& option) {
 }
 
 int run_iri(const IriCommandOptions& o) {
+  check_outputs(o.csv, "", o.force);
   io::IriFileOptions f;
   f.file = o.file;
   f.dataset = o.dataset;
@@ -97,8 +99,13 @@ int run_iri(const IriCommandOptions& o) {
     const IriSegment& g = r0.segments[s];
     fmt::print("{:>10.6g} {:>10.6g}", g.start, g.end);
     for (const auto& r : results) fmt::print(" {:>14.6f}", r.segments[s].iri);
-    fmt::print(" {:>8}\n", g.samples);
+    fmt::print(" {:>8}{}\n", g.samples,
+               fr.partial[s]
+                   ? fmt::format("   partial: {:.6g} m of {:.6g} m", g.end - g.start, f.segment)
+                   : "");
   }
+  if (!fr.partial_warning.empty())
+    fmt::print(stderr, "vdsim iri: warning: {}\n", fr.partial_warning);
   fmt::print("\n");
   for (std::size_t c = 0; c < fr.channels.size(); ++c) {
     const IriResult& r = results[c];

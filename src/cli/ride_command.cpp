@@ -136,8 +136,20 @@ int run_ride(const RideOptions& o) {
     throw InputError({{"command line", 0, 0, o.index.empty() ? "--index" : "--channel",
                        "--index and --channel go together (e.g. --index iso2631_wk --channel "
                        "body.accel_z)"}});
+  // Not a run file (or a damaged one): the argument is at fault, exit 2.
+  auto reading = [&](auto&& read) {
+    try {
+      return read();
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(
+          {{o.file, 0, 0, "",
+            std::string(e.what()) + "; `vdsim ride` reads a run file that `vdsim run` wrote"}});
+    }
+  };
   if (o.index.empty()) {
-    const auto rows = read_ride_indices(o.file);
+    const auto rows = reading([&] { return read_ride_indices(o.file); });
     if (rows.empty()) {
       fmt::print(
           "{} has no stored ride indices (the run's config had no ride_indices:); "
@@ -171,7 +183,7 @@ int run_ride(const RideOptions& o) {
           {{"command line", 0, 0, "--static-load", "only the dlc index takes a static load"}});
     spec.static_load = quantity_option(o.static_load, "N", "--static-load", "\"60 kN\"");
   }
-  const RunFile rf = read_run_file(o.file);
+  const RunFile rf = reading([&] { return read_run_file(o.file); });
   const std::vector<double> t(rf.time.data(), rf.time.data() + rf.time.size());
   std::vector<ride::IndexResult> results;
   for (const auto& ch : o.channels) {

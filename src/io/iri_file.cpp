@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "core/errors.hpp"
 #include "core/format.hpp"
@@ -36,19 +37,11 @@ ProfileTable read_table(const IriFileOptions& o) {
   if (is_headerless_columns(o.file))
     return read_profile_columns(o.file, {"distance", "elevation"},
                                 {"m", o.elevation_unit.empty() ? "mm" : o.elevation_unit});
-  ProfileTable t = read_profile_csv(o.file);
-  if (!o.elevation_unit.empty()) {
-    const double f = convert("1 " + o.elevation_unit, "m");
-    for (std::size_t j = 1; j < t.names.size(); ++j) {
-      if (!t.units[j].empty())
-        throw InputError({{o.file, t.lines.empty() ? 0 : t.lines.front() - 1, 0, "--elevation-unit",
-                           "column '" + t.names[j] + "' has its own unit [" + t.units[j] +
-                               "] in the header; --elevation-unit applies only to columns "
-                               "without one"}});
-      for (double& v : t.columns[j]) v *= f;
-    }
-  }
-  return t;
+  // --elevation-unit is the unit of the channel columns without one in the header (a CSV
+  // column's unit is never assumed).
+  std::map<std::string, std::string> units;
+  if (!o.elevation_unit.empty()) units["*"] = o.elevation_unit;
+  return read_profile_csv(o.file, "m", "m", units);
 }
 
 }  // namespace
@@ -142,6 +135,22 @@ IriFileResult iri_of_file(const IriFileOptions& o) {
     for (const auto& r : results) row.push_back(r.segments[s].iri);
     row.push_back(static_cast<double>(g.samples));
     table.rows.push_back(std::move(row));
+    // A segment shorter than --segment (the profile's last, or the only one of a short
+    // profile) is an IRI over less road than asked for: said on its line and in the notes.
+    out.partial.push_back(g.end - g.start < segment * (1.0 - 1e-9));
+  }
+  const auto partial_segments =
+      static_cast<std::size_t>(std::count(out.partial.begin(), out.partial.end(), true));
+  if (partial_segments > 0) {
+    out.partial_warning =
+        r0.segments.size() == 1
+            ? fmt::format(
+                  "the profile is shorter than one {:.6g} m segment: its IRI is for a "
+                  "partial segment of {:.6g} m",
+                  segment, r0.segments[0].end - r0.segments[0].start)
+            : fmt::format("{} of {} segments are partial (shorter than {:.6g} m)", partial_segments,
+                          r0.segments.size(), segment);
+    table.notes.push_back("warning: " + out.partial_warning);
   }
   for (std::size_t c = 0; c < cols.size(); ++c) {
     const IriResult& r = results[c];

@@ -33,6 +33,8 @@ struct IriFileResult {
   double init_point = 0.0;            // m, the sample the 11 m initialisation reaches
   std::vector<IriResult> results;     // one per channel
   ResultTable table;                  // start, end, iri[_channel]..., samples (the CLI's CSV)
+  std::vector<bool> partial;          // per segment: shorter than the segment length asked for
+  std::string partial_warning;        // empty when no segment is partial
 };
 
 // Throws InputError for a bad option or file (keys are the CLI's option names).

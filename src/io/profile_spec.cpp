@@ -1,8 +1,11 @@
 #include "io/profile_spec.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -15,6 +18,7 @@
 #include "io/profile_files.hpp"
 #include "io/profile_reader.hpp"
 #include "io/spectrum_spec.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 
@@ -156,6 +160,15 @@ std::optional<std::pair<double, double>> read_band(ConfigNode& n, bool required)
   return std::pair{std::min((*band)[0], (*band)[1]), std::max((*band)[0], (*band)[1])};
 }
 
+// What a generated profile may take: half the physical memory, at most 4 GB (a track's input
+// is a small part of a run; more is almost always a mistaken length or dx), at least 1 GB.
+double generation_memory_limit() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  const double phys =
+      pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 8e9;
+  return std::max(1e9, std::min(4e9, 0.5 * phys));
+}
+
 std::shared_ptr<const Profile> read_random(ConfigNode& n, const std::string& channel,
                                            const fs::path& base_dir, const ProfileDefaults& d) {
   const std::size_t before = n.context().diagnostics().size();
@@ -225,10 +238,27 @@ std::shared_ptr<const Profile> read_random(ConfigNode& n, const std::string& cha
                    format_number(band->first) + " m: need dx <= " + format_number(band->first / 2) +
                    " m (two samples per wavelength), better " + format_number(band->first / 8) +
                    " m");
-  if (grid && spec.length / spec.dx > 2e8)
+  if (grid && spec.length / spec.dx > 2e8) {
     n.error_at("length", "gives more than 2e8 samples at dx = " + format_number(spec.dx) +
                              " m; use a coarser dx or a shorter length");
-  if (!clean() || !spec.spectrum || !band) return nullptr;
+  } else if (grid && spec.length > 0 && spec.dx > 0) {
+    // The inverse FFT holds the values and a padded complex spectrum: ~40 bytes per sample.
+    const double samples = spec.length / spec.dx + 1;
+    const double need = samples * 40.0 * (coherent ? 2.0 : 1.0);
+    const double limit = generation_memory_limit();
+    if (need > limit)
+      n.error_at("length",
+                 "gives " + format_number(samples) + " samples at dx = " + format_number(spec.dx) +
+                     " m, which need about " + format_number(need / 1e9) +
+                     " GB of memory to generate (40 bytes " + "per sample); the limit is " +
+                     format_number(limit / 1e9) +
+                     " GB (half this machine's memory, at most 4 GB); use a coarser dx or a "
+                     "shorter "
+                     "length");
+  }
+  // Generation is the expensive part: only once every cheap check of the whole config passed
+  // (run_config reads the track last), so a bad key elsewhere is reported at once.
+  if (!clean() || !spec.spectrum || !band || !n.context().ok()) return nullptr;
   try {
     if (coherent) {
       const ProfilePair pair = generate_road_pair(spec, coh);
@@ -262,10 +292,20 @@ std::shared_ptr<const Profile> read_measured(ConfigNode& n, const std::string& t
   if (!(o.taper >= 0 && o.taper < 1)) n.error_at("band_taper", "must be in [0, 1) (0: ideal mask)");
   o.max_gap = n.quantity_or("max_gap", "m", 0.0);
   if (o.max_gap < 0) n.error_at("max_gap", "must be > 0 m (or absent: 10 × the median spacing)");
+  // units: {distance: ft, alignment: in} for a CSV whose header has no units (issue 16).
+  std::map<std::string, std::string> units;
+  if (auto u = n.child("units", false)) {
+    for (const auto& kv : u->node()) {
+      const std::string column = kv.first.Scalar();
+      if (const auto unit = u->string(column, true)) units[column] = *unit;
+    }
+    u->finish();
+  }
   if (!path) return nullptr;
   const std::string p = resolve(*path, base_dir).string();
   try {
-    const ProfileTable t = type == "hdf5" ? read_profile_hdf5(p, o.dataset) : read_profile_csv(p);
+    const ProfileTable t =
+        type == "hdf5" ? read_profile_hdf5(p, o.dataset) : read_profile_csv(p, "m", "m", units);
     return measured_profile(t, o);
   } catch (const InputError& e) {
     for (const auto& d : e.diagnostics()) n.error_at("path", "in profile " + d.str());
@@ -366,13 +406,9 @@ std::shared_ptr<const Profile> read_profile_node(ConfigNode n, const std::string
 
 GenerateSpec load_generate_spec(const std::string& path,
                                 const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({{path, 0, 0, "", "cannot open the profile spec"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
   GenerateSpec g;
   g.file = path;
-  g.text = ss.str();
+  g.text = read_text_file(path, "profile spec");
   ConfigContext ctx(path);
   YAML::Node root = load_yaml(g.text, path);
   apply_overrides(root, overrides, ctx);

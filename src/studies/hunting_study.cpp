@@ -57,6 +57,9 @@ HuntingStudy hunting_study(const Model& m, const ModelAtSpeed& make,
                  "limit_cycle_amplitude"};
     t.units = {"m/s", "m/s", "m/s", ""};
     t.rows = {{nc.speed, nc.bracket_low, vref, nc.limit_cycle_amplitude}};
+    if (nc.interrupted)
+      t.notes.push_back("interrupted by the user after " + std::to_string(nc.runs) +
+                        " runs: partial result, the bracket reached so far");
     h.tables.push_back(t);
     h.names.push_back("bisection");
     return h;
@@ -77,6 +80,9 @@ HuntingStudy hunting_study(const Model& m, const ModelAtSpeed& make,
   ResultTable t =
       hunting_table(h.points, run.channels, o.mode + " (limit-cycle amplitude vs speed)", units);
   t.notes.push_back(fmt::format("linear critical speed {} m/s", vref));
+  if (h.points.size() < visit.size())
+    t.notes.push_back(fmt::format("interrupted by the user: partial results, {} of {} speeds",
+                                  h.points.size(), visit.size()));
   h.lowest_sustained = INFINITY;
   for (const auto& p : h.points)
     if (p.sustained) h.lowest_sustained = std::min(h.lowest_sustained, p.speed);

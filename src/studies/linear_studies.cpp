@@ -7,6 +7,7 @@
 
 #include "analysis/frequency_response.hpp"
 #include "core/errors.hpp"
+#include "core/interrupt.hpp"
 
 namespace vdsim {
 
@@ -28,6 +29,7 @@ CriticalSpeedStudy critical_speed_study(const Model& model, const ModelAtSpeed& 
   if (speeds.size() < 2) throw Error("critical speed: give at least two speeds (a range)");
   CriticalSpeedStudy s;
   const ModeSweep sweep = sweep_modes(make, speeds);
+  throw_if_interrupted("sweeping the modes over the speeds");
   s.crossings = damping_crossings(make, sweep, 1e-7);
   s.speed = linear_critical_speed(make, speeds.front(), speeds.back(),
                                   static_cast<int>(speeds.size()) - 1, 1e-7);
@@ -107,9 +109,25 @@ ResultTable frf_study(const Model& model, const std::string& input,
           "'" + input +
               "': give one channel, or two joined by '+' (with --phase "
               "for the second's phase, e.g. --input left+right --phase \"-90 deg\")"}});
-  const Linearisation lin = linearise_at_rest(model);
   std::vector<std::string> chans = channels;
   if (chans.empty()) chans = model.state_layout().names();
+  // Names are command-line input: a wrong one is exit 2, checked before any work.
+  try {
+    for (const auto& src : sources)
+      excitation_vector(model.input_layout(), src, 1.0, model.speed());
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError({{"command line", 0, 0, "--input", e.what()}});
+  }
+  try {
+    for (const auto& n : chans) find_channel(model, n);
+  } catch (const InputError&) {
+    throw;
+  } catch (const Error& e) {
+    throw InputError({{"command line", 0, 0, "--outputs", e.what()}});
+  }
+  const Linearisation lin = linearise_at_rest(model);
   return sources.size() == 2
              ? phased_frf_table(model, lin, sources, phase, phase_text.empty() ? "0" : phase_text,
                                 chans, frequencies_hz)

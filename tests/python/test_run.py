@@ -156,15 +156,22 @@ def test_read_profile(tmp_path):
     mm = tmp_path / "p.csv"
     x = np.linspace(0.0, 10.0, 41)
     z = 3.0 * np.sin(x)  # mm
-    mm.write_text("distance [m],left [mm],right\n" +
+    mm.write_text("distance [m],left [mm],right [m]\n" +
                   "".join(f"{a!r},{b!r},{-b!r}\n" for a, b in zip(x, z)))
     p = vdsim.read_profile(mm)
     assert p.names == ["distance", "left", "right"] and p.units == ["m", "m", "m"]
-    assert p.file_units == ["m", "mm", ""]
+    assert p.file_units == ["m", "mm", "m"]
     assert np.array_equal(p["distance"], x)
     # mm → m is one multiplication (or division) by 1000: within 1 ulp of either, so 2.3e-16
     # relative (one rounding) bounds it; a wrong factor is off by orders of magnitude.
     assert np.allclose(p["left"], z / 1000.0, rtol=2.3e-16, atol=0)
-    assert np.array_equal(p["right"], -z)  # no unit: SI, as written
+    assert np.array_equal(p["right"], -z)  # in m: SI, as written
+    # A column without its unit is refused (it would be read as metres, silently), with the
+    # file and line, as the CLI does.
+    bare = tmp_path / "bare.csv"
+    bare.write_text("distance [m],left\n0,1\n1,2\n")
+    with pytest.raises(vdsim.InputError, match="has no unit") as e:
+        vdsim.read_profile(bare)
+    assert e.value.line == 1
     with pytest.raises(vdsim.Error, match="cannot open"):
         vdsim.read_profile(tmp_path / "none.csv")
