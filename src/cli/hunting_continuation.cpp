@@ -70,7 +70,7 @@ int run_continuation(const io::RunConfig& rc, const Range& r, const HuntingSetti
   s.step_max = c.step_max;
   if (!(s.step_min <= s.step && s.step <= s.step_max))
     throw Error("--min-step <= --step <= --max-step is needed, got " +
-                     fmt::format("{} <= {} <= {}", s.step_min, s.step, s.step_max));
+                fmt::format("{} <= {} <= {}", s.step_min, s.step, s.step_max));
   if (!c.speed_scale.empty()) {
     s.speed_scale = convert(c.speed_scale, "m/s");
     if (!(s.speed_scale > 0))
@@ -84,9 +84,8 @@ int run_continuation(const io::RunConfig& rc, const Range& r, const HuntingSetti
   OrbitBranch b;
   if (c.start == "hopf") {
     if (!std::isfinite(vref))
-      throw Error("--start hopf: no linear critical speed in " + speed_text(s.speed_min) +
-                       " … " + speed_text(s.speed_max) +
-                       " to start from; widen --speeds or use --start run");
+      throw Error("--start hopf: no linear critical speed in " + speed_text(s.speed_min) + " … " +
+                  speed_text(s.speed_max) + " to start from; widen --speeds or use --start run");
     fmt::print("continuation from the Hopf point at {}\n", speed_text(vref));
     b = continue_from_hopf(rc.model_at_speed, vref, s);
   } else {

@@ -15,18 +15,11 @@ namespace vdsim::io {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
-
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::stringstream ss(line);
   std::string item;
-  while (std::getline(ss, item, ',')) out.push_back(trim(item));
+  while (std::getline(ss, item, ',')) out.push_back(trim_blanks(item));
   if (!line.empty() && line.back() == ',') out.push_back("");
   return out;
 }
@@ -38,7 +31,7 @@ std::pair<std::string, std::string> name_and_unit(const std::string& field) {
     if (a != std::string::npos) {
       const auto b = field.rfind(close);
       if (b != std::string::npos && b > a)
-        return {trim(field.substr(0, a)), trim(field.substr(a + 1, b - a - 1))};
+        return {trim_blanks(field.substr(0, a)), trim_blanks(field.substr(a + 1, b - a - 1))};
     }
   }
   return {field, ""};
@@ -77,7 +70,7 @@ ProfileTable read_profile_csv(const std::string& path, const std::string& channe
   bool have_header = false;
   while (in.next(line)) {
     lineno = in.line_number();
-    const std::string s = trim(line);
+    const std::string s = trim_blanks(line);
     if (s.empty() || s[0] == '#') continue;
     const auto fields = split(s);
     if (!have_header) {
@@ -214,7 +207,7 @@ ProfileTable read_profile_columns(const std::string& path, const std::vector<std
   while (in.next(line)) {
     lineno = in.line_number();
     check_rows(t.lines.size(), names.size(), path, lineno);
-    const std::string s = trim(line);
+    const std::string s = trim_blanks(line);
     if (s.empty() || s[0] == '#') continue;
     const auto fields = split_whitespace(s);
     if (fields.size() != names.size()) {
@@ -251,7 +244,7 @@ bool is_headerless_columns(const std::string& path) {
   try {
     TextLineReader in(path, "profile file");
     while (in.next(line)) {
-      const std::string s = trim(line);
+      const std::string s = trim_blanks(line);
       if (s.empty() || s[0] == '#') continue;
       const auto fields = split_whitespace(s);
       return std::all_of(fields.begin(), fields.end(), is_number);

@@ -4,10 +4,11 @@
 // names, each with its unit in brackets or parentheses: "distance [ft], alignment [in]".
 // The first column is the distance along the track (any length unit); the others are channels.
 // Every column needs a unit, in the header or in `units` (column name -> unit, the config's
-// `units:`; the name "*" gives the unit of every channel column without one): a unit is never assumed, since a file in ft and in read as metres would be
-// silently 40 times off. Every later line holds one number per column.
-// The file is read as a stream (text_file.hpp): a directory, a FIFO, binary data or a line
-// over 1 MiB is refused at once, at most 2e8 data lines are read, and Ctrl-C is seen.
+// `units:`; the name "*" gives the unit of every channel column without one): a unit is never
+// assumed, since a file in ft and in read as metres would be silently 40 times off. Every later
+// line holds one number per column. The file is read as a stream (text_file.hpp): a directory, a
+// FIFO, binary data or a line over 1 MiB is refused at once, at most 2e8 data lines are read, and
+// Ctrl-C is seen.
 //
 // Errors (vdsim::InputError, one Diagnostic per problem, with the file and line): a missing or
 // non-numeric value, NaN or infinity, distance that does not increase, a unit of the wrong

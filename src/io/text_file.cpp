@@ -139,4 +139,11 @@ bool TextLineReader::next(std::string& line) {
   return true;
 }
 
+std::string trim_blanks(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  const auto b = s.find_last_not_of(" \t\r");
+  return s.substr(a, b - a + 1);
+}
+
 }  // namespace vdsim::io

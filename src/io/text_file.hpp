@@ -56,4 +56,7 @@ class TextLineReader {
 // newline, carriage return, form feed); `at` is set to the first one.
 bool looks_binary(const char* data, std::size_t n, std::size_t* at = nullptr);
 
+// `s` without leading and trailing blanks, tabs and carriage returns (CRLF files).
+std::string trim_blanks(const std::string& s);
+
 }  // namespace vdsim::io

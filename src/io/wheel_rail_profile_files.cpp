@@ -12,16 +12,10 @@
 
 #include "core/errors.hpp"
 #include "io/profile_reader.hpp"
+#include "io/text_file.hpp"
 
 namespace vdsim::io {
 namespace {
-
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
 
 // A whole token as a number; a leading '+' (as SIMPACK writes them) is accepted.
 bool parse_double(const std::string& text, double& v) {
@@ -56,7 +50,7 @@ contact::ProfilePoints read_simpack(const std::string& path, ProfileRole role) {
   while (std::getline(in, raw)) {
     ++lineno;
     const auto bang = raw.find('!');
-    const std::string line = trim(bang == std::string::npos ? raw : raw.substr(0, bang));
+    const std::string line = trim_blanks(bang == std::string::npos ? raw : raw.substr(0, bang));
     if (line.empty()) continue;
     if (line == "header.begin") {
       block = Block::header;
@@ -105,7 +99,7 @@ contact::ProfilePoints read_simpack(const std::string& path, ProfileRole role) {
       problem(lineno, "expected 'key = value', a block keyword or a point, got '" + line + "'");
       continue;
     }
-    std::string key = trim(line.substr(0, eq)), value = trim(line.substr(eq + 1));
+    std::string key = trim_blanks(line.substr(0, eq)), value = trim_blanks(line.substr(eq + 1));
     if (block == Block::header && key == "type") type_line = lineno;
     opt[(block == Block::header ? "header." : "") + key] = {value, lineno};
   }
