@@ -6,16 +6,13 @@
 // for tools/plot_contact.py) and the DYTSI-format table the models read (-o).
 #include <fmt/core.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "cli/commands.hpp"
 #include "core/errors.hpp"
-#include "io/config_node.hpp"
 #include "io/profile_geometry_config.hpp"
 #include "io/wheel_rail_profile_files.hpp"
 #include "models/contact/conicity.hpp"
@@ -36,58 +33,24 @@ void refuse_existing(const std::string& path, bool force, const std::string& opt
         {{"command line", 0, 0, option, "'" + path + "' exists; pass --force to overwrite it"}});
 }
 
-io::ProfileGeometrySpec load_spec(const ContactOptions& o) {
-  std::ifstream in(o.spec, std::ios::binary);
-  if (!in) throw InputError({{o.spec, 0, 0, "", "cannot open the contact spec"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  io::ConfigContext ctx(o.spec);
-  YAML::Node root = io::load_yaml(ss.str(), o.spec);
-  io::apply_overrides(root, o.overrides, ctx);
-  io::ConfigNode top(root, "", ctx);
-  top.string("description", false);
-  auto spec = io::read_profile_geometry_spec(top, {});
-  top.finish();
-  ctx.throw_if_any();
-  return std::move(*spec);
-}
-
-void write_csv(const std::string& path, const std::vector<contact::ShiftResult>& sw) {
+// The --csv file: the study's per-shift table, "name [unit]" headers, the digits each column
+// carries (empty cells where a wheel has fewer than two points).
+void write_csv(const std::string& path, const ResultTable& t) {
   std::ofstream f(path);
   if (!f) throw InputError({{path, 0, 0, "--csv", "cannot write the file"}});
-  f << "y [m],delta_r [m],gamma_left [rad],gamma_right [rad],roll [rad],rise [m],"
-       "lateral_force [N],potential_force [N],potential [J],points_left [1],points_right [1]";
-  for (const char* w : {"left", "right"})
-    for (int k = 1; k <= 2; ++k)
-      f << fmt::format(
-          ",{0}{1}_s_wheel [m],{0}{1}_s_rail [m],{0}{1}_lateral [m],{0}{1}_height [m],"
-          "{0}{1}_angle [rad],{0}{1}_radius [m],{0}{1}_position [m],{0}{1}_normal_force [N],"
-          "{0}{1}_a [m],"
-          "{0}{1}_b [m],{0}{1}_c11 [1],{0}{1}_c22 [1],{0}{1}_c23 [1]",
-          w, k);
+  for (std::size_t j = 0; j < t.columns.size(); ++j)
+    f << (j ? "," : "") << t.columns[j] << " [" << t.units[j] << "]";
   f << "\n";
-  const std::size_t i0 = contact::nearest_row(sw, 0.0);
-  for (std::size_t i = 0; i < sw.size(); ++i) {
-    const auto& s = sw[i];
-    f << fmt::format("{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.12g},{},{}", s.y,
-                     s.left.equivalent.rolling_radius - s.right.equivalent.rolling_radius,
-                     s.left.equivalent.angle, s.right.equivalent.angle, s.roll,
-                     s.centre_height - sw[i0].centre_height, s.lateral_force,
-                     contact::potential_force(sw, i), s.potential, s.left.points.size(),
-                     s.right.points.size());
-    for (const auto* w : {&s.left, &s.right})
-      for (std::size_t k = 0; k < 2; ++k) {
-        if (k < w->points.size()) {
-          const auto& p = w->points[k];
-          f << fmt::format(
-              ",{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.6g},{:.6g},{:.5g},"
-              "{:.5g},{:.5g}",
-              p.s_wheel, p.s_rail, p.lateral, p.height, p.angle, p.rolling_radius,
-              p.contact_position, p.normal_force, p.a, p.b, p.c11, p.c22, p.c23);
-        } else {
-          f << ",,,,,,,,,,,,,";
-        }
-      }
+  auto digits = [](std::size_t j) {
+    if (j < 11) return j == 8 ? 12 : 9;   // the potential's differences are small
+    const std::size_t k = (j - 11) % 13;  // a contact point's column: ellipse 6, Kalker 5
+    return k < 8 ? 9 : k < 10 ? 6 : 5;
+  };
+  for (const auto& row : t.rows) {
+    for (std::size_t j = 0; j < row.size(); ++j) {
+      if (j) f << ",";
+      if (!std::isnan(row[j])) f << fmt::format("{:.{}g}", row[j], digits(j));
+    }
     f << "\n";
   }
 }
@@ -111,13 +74,13 @@ int run_contact(const ContactOptions& o) {
   refuse_existing(o.profiles_csv, o.force, "--profiles-csv");
   refuse_existing(o.conicity_csv, o.force, "--conicity-csv");
   refuse_existing(o.table, o.force, "-o");
-  const io::ProfileGeometrySpec spec = load_spec(o);
+  const io::ProfileGeometrySpec spec = io::load_contact_spec(o.spec, o.overrides);
   const contact::WheelRailPair pair(spec.wheel, spec.rail, spec.settings);
-  const auto sw = pair.sweep(spec.shifts);
-  const std::size_t i0 = contact::nearest_row(sw, 0.0);
-  const auto& c = sw[i0];
+  const io::ContactStudy study = io::contact_study(pair, spec.shifts);
+  const auto& sw = study.sweep;
+  const auto& c = sw[study.centre];
   const auto& L = c.left.equivalent;
-  const double l = 0.5 * (c.left.equivalent.contact_position + c.right.equivalent.contact_position);
+  const double l = study.contact_half_distance;
   fmt::print("wheel {} on rail {}\n", spec.wheel.origin, spec.rail.origin);
   fmt::print(
       "rail inclination {:.5f} rad, gauge {:.1f} mm at {:.1f} mm below the top, "
@@ -135,14 +98,10 @@ int run_contact(const ContactOptions& o) {
              L.normal_force, L.a * 1e3, L.b * 1e3);
   fmt::print("  Kalker C11 C22 C23    {:.3f} {:.3f} {:.3f}\n", L.c11, L.c22, L.c23);
   fmt::print("  gravitational stiffness kg = {:.4g} N/m (normals), {:.4g} N/m (potential)\n",
-             contact::gravitational_stiffness(sw, i0),
-             i0 > 0 && i0 + 1 < sw.size()
-                 ? -(contact::potential_force(sw, i0 + 1) - contact::potential_force(sw, i0 - 1)) /
-                       (sw[i0 + 1].y - sw[i0 - 1].y)
-                 : NAN);
+             study.kg, study.kg_potential);
   fmt::print(
       "  gravitational yaw stiffness k_psi = {:.4g} N m/rad (from the potential, at fixed y)\n",
-      c.yaw_stiffness);
+      study.k_psi);
   const auto y = contact::shifts(sw);
   const auto dr = contact::rolling_radius_difference(sw);
   fmt::print("\nequivalent conicity (EN 15302):\n  amplitude [mm]  harmonic  kinematic\n");
@@ -152,9 +111,7 @@ int run_contact(const ContactOptions& o) {
     fmt::print("  {:14d}  {:8.4f}  {:9.4f}\n", a, contact::equivalent_conicity_harmonic(y, dr, amp),
                contact::equivalent_conicity_kinematic(y, dr, amp, l, L.rolling_radius));
   }
-  if (3e-3 <= y.back())
-    fmt::print("  tan(gamma_e) at 3 mm = {:.4f}\n",
-               contact::equivalent_conicity_harmonic(y, dr, 3e-3));
+  if (3e-3 <= y.back()) fmt::print("  tan(gamma_e) at 3 mm = {:.4f}\n", study.tan_gamma_e_3mm);
   fmt::print("\ncontact of the left wheel for y >= 0:\n");
   const auto onset = contact::flange_contact_onset(sw);
   fmt::print("  flange contact (angle > 0.3 rad) starts at y = {}\n",
@@ -193,16 +150,14 @@ int run_contact(const ContactOptions& o) {
                s.left.equivalent.angle, s.right.equivalent.angle, s.roll * 1e3,
                s.left.points.size(), s.right.points.size());
   }
-  if (!o.csv.empty()) write_csv(o.csv, sw);
+  if (!o.csv.empty()) write_csv(o.csv, study.shifts);
   if (!o.profiles_csv.empty()) write_profiles(o.profiles_csv, pair);
   if (!o.conicity_csv.empty()) {
     std::ofstream f(o.conicity_csv);
     if (!f) throw InputError({{o.conicity_csv, 0, 0, "--conicity-csv", "cannot write the file"}});
     f << "amplitude [m],harmonic [1],kinematic [1]\n";
-    const double top = std::min(y.back(), -y.front());
-    for (double a = 0.25e-3; a <= top + 1e-12; a += 0.25e-3)
-      f << fmt::format("{:.6g},{:.6g},{:.6g}\n", a, contact::equivalent_conicity_harmonic(y, dr, a),
-                       contact::equivalent_conicity_kinematic(y, dr, a, l, L.rolling_radius));
+    for (const auto& r : study.conicity.rows)
+      f << fmt::format("{:.6g},{:.6g},{:.6g}\n", r[0], r[1], r[2]);
   }
   if (!o.table.empty())
     io::write_dytsi_contact_table(o.table, sw,

@@ -1,12 +1,17 @@
 // Reading `geometry: {type: profiles}` and the `vdsim contact` spec (keys in the header).
 #include "io/profile_geometry_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "io/wheel_rail_profile_files.hpp"
+#include "models/contact/conicity.hpp"
+#include "models/contact/sweep_summary.hpp"
 
 namespace vdsim::io {
 namespace fs = std::filesystem;
@@ -126,6 +131,114 @@ std::shared_ptr<const elements::ContactGeometry> make_profile_geometry(
     g.error_at("type", e.what());
   }
   return nullptr;
+}
+
+ProfileGeometrySpec parse_contact_spec(const std::string& text, const std::string& name,
+                                       const std::vector<std::string>& overrides) {
+  ConfigContext ctx(name);
+  YAML::Node root = load_yaml(text, name);
+  apply_overrides(root, overrides, ctx);
+  ConfigNode top(root, "", ctx);
+  top.string("description", false);
+  auto spec = read_profile_geometry_spec(top, {});
+  top.finish();
+  ctx.throw_if_any();
+  return std::move(*spec);
+}
+
+ProfileGeometrySpec load_contact_spec(const std::string& path,
+                                      const std::vector<std::string>& overrides) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({{path, 0, 0, "", "cannot open the contact spec"}});
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return parse_contact_spec(ss.str(), path, overrides);
+}
+
+ContactStudy contact_study(const contact::WheelRailPair& pair, const std::vector<double>& shifts) {
+  ContactStudy r;
+  r.sweep = pair.sweep(shifts);
+  const auto& sw = r.sweep;
+  const std::size_t i0 = r.centre = contact::nearest_row(sw, 0.0);
+  const auto& c = sw[i0];
+  const auto& L = c.left.equivalent;
+  const double l = r.contact_half_distance =
+      0.5 * (c.left.equivalent.contact_position + c.right.equivalent.contact_position);
+  r.kg = contact::gravitational_stiffness(sw, i0);
+  r.kg_potential =
+      i0 > 0 && i0 + 1 < sw.size()
+          ? -(contact::potential_force(sw, i0 + 1) - contact::potential_force(sw, i0 - 1)) /
+                (sw[i0 + 1].y - sw[i0 - 1].y)
+          : NAN;
+  r.k_psi = c.yaw_stiffness;
+  const auto y = contact::shifts(sw);
+  const auto dr = contact::rolling_radius_difference(sw);
+  r.tan_gamma_e_3mm =
+      3e-3 <= y.back() ? contact::equivalent_conicity_harmonic(y, dr, 3e-3) : double(NAN);
+
+  ResultTable& t = r.shifts;
+  t.title = "contact geometry against the lateral shift of the wheelset";
+  t.columns = {"y",         "delta_r",     "gamma_left",    "gamma_right",
+               "roll",      "rise",        "lateral_force", "potential_force",
+               "potential", "points_left", "points_right"};
+  t.units = {"m", "m", "rad", "rad", "rad", "m", "N", "N", "J", "1", "1"};
+  for (const char* w : {"left", "right"})
+    for (int k = 1; k <= 2; ++k) {
+      const std::string p = std::string(w) + std::to_string(k) + "_";
+      for (const auto& [name, unit] :
+           std::vector<std::pair<const char*, const char*>>{{"s_wheel", "m"},
+                                                            {"s_rail", "m"},
+                                                            {"lateral", "m"},
+                                                            {"height", "m"},
+                                                            {"angle", "rad"},
+                                                            {"radius", "m"},
+                                                            {"position", "m"},
+                                                            {"normal_force", "N"},
+                                                            {"a", "m"},
+                                                            {"b", "m"},
+                                                            {"c11", "1"},
+                                                            {"c22", "1"},
+                                                            {"c23", "1"}}) {
+        t.columns.push_back(p + name);
+        t.units.push_back(unit);
+      }
+    }
+  for (std::size_t i = 0; i < sw.size(); ++i) {
+    const auto& s = sw[i];
+    std::vector<double> row = {s.y,
+                               s.left.equivalent.rolling_radius - s.right.equivalent.rolling_radius,
+                               s.left.equivalent.angle,
+                               s.right.equivalent.angle,
+                               s.roll,
+                               s.centre_height - sw[i0].centre_height,
+                               s.lateral_force,
+                               contact::potential_force(sw, i),
+                               s.potential,
+                               static_cast<double>(s.left.points.size()),
+                               static_cast<double>(s.right.points.size())};
+    for (const auto* w : {&s.left, &s.right})
+      for (std::size_t k = 0; k < 2; ++k) {
+        if (k < w->points.size()) {
+          const auto& p = w->points[k];
+          row.insert(row.end(),
+                     {p.s_wheel, p.s_rail, p.lateral, p.height, p.angle, p.rolling_radius,
+                      p.contact_position, p.normal_force, p.a, p.b, p.c11, p.c22, p.c23});
+        } else {
+          row.insert(row.end(), 13, NAN);
+        }
+      }
+    t.rows.push_back(std::move(row));
+  }
+
+  ResultTable& e = r.conicity;
+  e.title = "equivalent conicity (EN 15302) against the amplitude";
+  e.columns = {"amplitude", "harmonic", "kinematic"};
+  e.units = {"m", "1", "1"};
+  const double top = std::min(y.back(), -y.front());
+  for (double a = 0.25e-3; a <= top + 1e-12; a += 0.25e-3)
+    e.rows.push_back({a, contact::equivalent_conicity_harmonic(y, dr, a),
+                      contact::equivalent_conicity_kinematic(y, dr, a, l, L.rolling_radius)});
+  return r;
 }
 
 }  // namespace vdsim::io

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/table.hpp"
 #include "io/config_node.hpp"
 #include "models/contact/wheel_rail_pair.hpp"
 #include "models/elements/contact.hpp"
@@ -54,5 +55,30 @@ std::optional<ProfileGeometrySpec> read_profile_geometry_spec(ConfigNode& g,
 // when an error was recorded on `g`.
 std::shared_ptr<const elements::ContactGeometry> make_profile_geometry(
     ConfigNode& g, const ProfileGeometryDefaults& d);
+
+// The spec file of `vdsim contact` (the keys above at its top level, plus `description`), with
+// key=value overrides as for --set. `name` is the file named in messages and the base of
+// relative profile paths. Throws InputError (every problem, with file and line).
+ProfileGeometrySpec parse_contact_spec(const std::string& text, const std::string& name,
+                                       const std::vector<std::string>& overrides);
+ProfileGeometrySpec load_contact_spec(const std::string& path,
+                                      const std::vector<std::string>& overrides);
+
+// What `vdsim contact` computes from a spec (the CLI prints and writes it; vdsim.contact()
+// returns it): the sweep, its per-shift table (--csv: columns "y" [m], "delta_r" [m], …, up to
+// two contact points per wheel, NaN where a wheel has fewer) and the equivalent conicity against
+// the amplitude (--conicity-csv: 0.25 mm steps to the smaller end of the shifts), with the
+// centred values.
+struct ContactStudy {
+  std::vector<contact::ShiftResult> sweep;
+  std::size_t centre = 0;              // the row nearest y = 0
+  double contact_half_distance = 0.0;  // m, mean of the two wheels' lateral contact positions
+  double kg = 0.0;                     // N/m, gravitational stiffness from the normals
+  double kg_potential = 0.0;           // N/m, the same from the potential (NaN at a table end)
+  double k_psi = 0.0;                  // N m/rad, gravitational yaw stiffness
+  double tan_gamma_e_3mm = 0.0;        // EN 15302 harmonic at 3 mm (NaN when out of range)
+  ResultTable shifts, conicity;
+};
+ContactStudy contact_study(const contact::WheelRailPair& pair, const std::vector<double>& shifts);
 
 }  // namespace vdsim::io
