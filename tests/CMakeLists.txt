@@ -91,7 +91,7 @@ vdsim_test(unit/test_ride_table vdsim_io_hdf5)
 # file so they run in parallel. Each compares the module with the CLI of this build. A file
 # that collects no test makes pytest exit 5, which CTest counts as a failure.
 if(VDSIM_BUILD_PYTHON)
-  foreach(name run studies errors interrupt lifetime callback)
+  foreach(name run studies errors interrupt lifetime callback contact)
     add_test(NAME python.${name}
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider -s
               ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)

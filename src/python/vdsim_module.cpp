@@ -27,6 +27,7 @@
 #include "io/iri_file.hpp"
 #include "io/model_factory.hpp"
 #include "io/profile_files.hpp"
+#include "io/profile_geometry_config.hpp"
 #include "io/profile_reader.hpp"
 #include "io/run_config.hpp"
 #include "python/callback_profile.hpp"
@@ -384,6 +385,47 @@ std::string parameters(const std::string& type) {
   return text;
 }
 
+// `vdsim contact`: the spec from a file (is_text false) or YAML text named `name`, the same
+// io::contact_study the CLI prints and writes.
+py::dict contact_tables(const std::string& source, bool is_text, const std::string& name,
+                        const std::vector<std::string>& overrides) {
+  const io::ProfileGeometrySpec spec = is_text ? io::parse_contact_spec(source, name, overrides)
+                                               : io::load_contact_spec(source, overrides);
+  std::optional<io::ContactStudy> st;
+  {
+    py::gil_scoped_release nogil;
+    const contact::WheelRailPair pair(spec.wheel, spec.rail, spec.settings);
+    st = io::contact_study(pair, spec.shifts);
+  }
+  const std::string from = (is_text ? name : source) + ": " + spec.wheel.origin + " on " +
+                           spec.rail.origin + " (left wheel; SI units)";
+  st->shifts.notes.push_back(from);
+  st->conicity.notes.push_back(from);
+  const auto& L = st->sweep[st->centre].left.equivalent;
+  py::dict c;
+  c["rolling_radius"] = L.rolling_radius;                  // m
+  c["s_wheel"] = L.s_wheel;                                // m
+  c["contact_angle"] = L.angle;                            // rad
+  c["contact_half_distance"] = st->contact_half_distance;  // m
+  c["normal_force"] = L.normal_force;                      // N
+  c["a"] = L.a;                                            // m
+  c["b"] = L.b;                                            // m
+  c["c11"] = L.c11;
+  c["c22"] = L.c22;
+  c["c23"] = L.c23;
+  c["kg"] = st->kg;                      // N/m
+  c["kg_potential"] = st->kg_potential;  // N/m
+  c["k_psi"] = st->k_psi;                // N m/rad
+  c["tan_gamma_e_3mm"] = st->tan_gamma_e_3mm;
+  py::dict d;
+  d["shifts"] = table(st->shifts);
+  d["conicity"] = table(st->conicity);
+  d["centred"] = c;
+  d["wheel"] = spec.wheel.origin;
+  d["rail"] = spec.rail.origin;
+  return d;
+}
+
 }  // namespace
 
 }  // namespace vdsim::python
@@ -431,6 +473,8 @@ PYBIND11_MODULE(_vdsim, m) {
   m.def("iri", &iri, py::arg("file"), py::arg("segment"), py::arg("dx"), py::arg("columns"),
         py::arg("elevation_unit"), py::arg("origin"), py::arg("astm_init"), py::arg("dataset"));
   m.def("read_profile", &read_profile, py::arg("file"), py::arg("dataset"));
+  m.def("contact", &contact_tables, py::arg("source"), py::arg("is_text"), py::arg("name"),
+        py::arg("overrides"));
   m.def("models", &models);
   m.def("parameters", &parameters, py::arg("type"));
   m.def(

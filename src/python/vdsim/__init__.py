@@ -19,6 +19,7 @@ engine runs; Ctrl-C stops a run at the next sample and raises vdsim.Interrupted 
 KeyboardInterrupt) whose .result holds what was computed, marked "interrupted".
 """
 
+import os
 import re
 from collections.abc import Mapping
 from typing import NamedTuple
@@ -32,7 +33,7 @@ __version__ = _vdsim.version
 __all__ = [
     "Error", "InputError", "Interrupted", "Problem", "Config", "Result", "Channels", "Table",
     "Linearisation", "CriticalSpeed", "Callback", "load", "loads", "run", "linearise", "modes",
-    "critical_speed", "frf", "hunting", "iri", "Iri", "read_profile", "models", "parameters",
+    "critical_speed", "frf", "hunting", "contact", "Contact", "iri", "Iri", "read_profile", "models", "parameters",
     "Parameter", "Parameters",
 ]
 
@@ -368,6 +369,41 @@ def frf(config, frequencies, input="alignment", outputs=None, phase=None, set=No
 
 def hunting(config, speeds, set=None, **kw):
     return _config(config, set).hunting(speeds, **kw)
+
+
+class Contact(NamedTuple):
+    """`vdsim contact`: .shifts is the --csv table (one row per lateral shift y; up to two
+    contact points per wheel, NaN where a wheel has fewer), .conicity the --conicity-csv table
+    (tan γe against the amplitude, harmonic and kinematic), .centred the values at y = 0 the CLI
+    prints (SI: rolling_radius, contact_angle, contact_half_distance, normal_force, a, b, c11,
+    c22, c23, kg and kg_potential N/m, k_psi N m/rad, tan_gamma_e_3mm), .wheel/.rail the files."""
+    shifts: Table
+    conicity: Table
+    centred: dict
+    wheel: str
+    rail: str
+
+    @property
+    def kg(self):
+        return self.centred["kg"]
+
+    @property
+    def tan_gamma_e_3mm(self):
+        return self.centred["tan_gamma_e_3mm"]
+
+    @property
+    def k_psi(self):
+        return self.centred["k_psi"]
+
+
+def contact(spec, set=None, name="<string>"):
+    """`vdsim contact SPEC.yaml`: the contact geometry of a wheel/rail profile pair (a Contact).
+    spec is a path, or YAML text (a str with a newline or a ':' that is not an existing file;
+    its relative profile paths are relative to the working directory); set= as for load()."""
+    text = isinstance(spec, str) and not os.path.isfile(spec) and ("\n" in spec or ":" in spec)
+    d = _vdsim.contact(str(spec), text, name, _overrides(set))
+    return Contact(Table(d["shifts"]), Table(d["conicity"]), dict(d["centred"]), d["wheel"],
+                   d["rail"])
 
 
 class Iri(NamedTuple):
