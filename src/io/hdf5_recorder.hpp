@@ -32,7 +32,7 @@ struct Hdf5RecorderOptions {
   // Called in finish() after the file is complete and closed, before it is renamed, with the
   // ".part" path: more groups can be added (vdsim run's /ride_indices) under the same
   // protection as the samples. A throw is reported by finish() after the rename.
-  std::function<void(const std::string& part_path)> before_rename;
+  std::function<void(const std::string& part_path)> before_rename = nullptr;
 };
 
 class Hdf5Recorder final : public Recorder {
