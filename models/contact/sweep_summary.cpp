@@ -79,11 +79,15 @@ std::vector<Jump> contact_jumps(const std::vector<ShiftResult>& sw, double jump)
   return out;
 }
 
-std::vector<Interval> folds(const std::vector<ShiftResult>& sw) {
+namespace {
+
+// The maximal runs of consecutive shifts where `holds` is true, as [first, last] intervals.
+template <class Predicate>
+std::vector<Interval> runs_where(const std::vector<ShiftResult>& sw, Predicate holds) {
   std::vector<Interval> out;
   bool in = false;
   for (const auto& s : sw) {
-    if (!s.continuous) {
+    if (holds(s)) {
       if (!in) out.push_back({s.y, s.y});
       out.back().to = s.y;
       in = true;
@@ -94,19 +98,14 @@ std::vector<Interval> folds(const std::vector<ShiftResult>& sw) {
   return out;
 }
 
+}  // namespace
+
+std::vector<Interval> folds(const std::vector<ShiftResult>& sw) {
+  return runs_where(sw, [](const ShiftResult& s) { return !s.continuous; });
+}
+
 std::vector<Interval> two_point_intervals(const std::vector<ShiftResult>& sw) {
-  std::vector<Interval> out;
-  bool in = false;
-  for (const auto& s : sw) {
-    if (s.left.two_point()) {
-      if (!in) out.push_back({s.y, s.y});
-      out.back().to = s.y;
-      in = true;
-    } else {
-      in = false;
-    }
-  }
-  return out;
+  return runs_where(sw, [](const ShiftResult& s) { return s.left.two_point(); });
 }
 
 std::optional<double> flange_contact_onset(const std::vector<ShiftResult>& sw, double angle) {
